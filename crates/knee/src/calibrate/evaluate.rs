@@ -6,11 +6,11 @@ use std::collections::BTreeMap;
 use rayon::prelude::*;
 
 use super::CalibrateError;
-use super::targets::{KneeName, Quantity, Target, TestName};
+use super::targets::{KneeName, MeasuredFrom, Quantity, Target, TestName};
 use crate::model::LoadedModel;
 use crate::vkt::knees::{KneeState, LigamentEdit};
 use crate::vkt::protocols::{self, TestKind, TestResult};
-use crate::vkt::record::Sample;
+use crate::vkt::record::{Kinematics, Sample};
 use crate::vkt::{Fixture, FixtureOptions};
 
 /// How the virtual tests are run during the fit.
@@ -72,6 +72,8 @@ fn runs(targets: &[Target]) -> Vec<Run> {
 struct Outcome {
     run: Run,
     result: TestResult,
+    /// The intact knee's unloaded pose at the run's flexion (drawers of a cut knee only).
+    intact_rest: Option<Kinematics>,
 }
 
 fn fixture_for(
@@ -120,9 +122,19 @@ fn execute(lm: &LoadedModel, run: Run, opts: &EvalOptions) -> Result<Outcome, Ca
         _ => opts.steps,
     };
     let label = format!("{:?} {:?} at {} deg", run.test, run.knee, run.flexion_deg);
-    let result = protocols::run(&fixture, kind, &label, 0.0, steps)
-        .map_err(|e| CalibrateError::Test(format!("{label}: {e}")))?;
-    Ok(Outcome { run, result })
+    let failed = |e: crate::vkt::VktError| CalibrateError::Test(format!("{label}: {e}"));
+    let result = protocols::run(&fixture, kind, &label, 0.0, steps).map_err(failed)?;
+    let intact_rest = if run.knee == KneeName::AclDeficient && run.test == TestName::Drawer {
+        let intact = fixture_for(lm, KneeName::Intact, &opts.fixture)?;
+        Some(protocols::rest(&intact, run.flexion_deg, 0.0).map_err(failed)?)
+    } else {
+        None
+    };
+    Ok(Outcome {
+        run,
+        result,
+        intact_rest,
+    })
 }
 
 /// Linear interpolation of `f` over a branch's samples at load `v` (the ramp's grid may not
@@ -143,9 +155,15 @@ fn at_load(samples: &[Sample], v: f64, f: impl Fn(&Sample) -> f64) -> Option<f64
 fn read(t: &Target, o: &Outcome) -> Option<f64> {
     let r = &o.result;
     let b = |name: &str| r.branch(name).map(|b| b.samples.as_slice());
-    // Every laxity is measured from the unloaded pose of the same knee state at the same
-    // flexion, as the targets' sources did (a cut knee from its own rest, not the intact one).
-    let ap = |s: &Sample| s.relative.anterior_mm;
+    // A laxity is measured from the unloaded pose of the same knee state at the same flexion,
+    // or, where the target says so, from the intact knee's unloaded pose (a cut knee's drawer
+    // then includes the shift of its rest).
+    let offset = match (t.measured_from, o.intact_rest) {
+        (MeasuredFrom::IntactRest, Some(k)) => r.reference.anterior_mm - k.anterior_mm,
+        (MeasuredFrom::IntactRest, None) => return None,
+        (MeasuredFrom::OwnRest, _) => 0.0,
+    };
+    let ap = |s: &Sample| s.relative.anterior_mm + offset;
     let add = |s: &Sample| s.relative.adduction_deg;
     let rot = |s: &Sample| s.relative.internal_rotation_deg;
     use Quantity::*;
@@ -175,7 +193,22 @@ fn read(t: &Target, o: &Outcome) -> Option<f64> {
             let w = (t.flexion_deg - a.load) / (c.load - a.load);
             Some(v(a) + w * (v(c) - v(a)))
         }
+        PeakBundleForceN => b("flexion")?
+            .iter()
+            .filter(|x| x.load <= t.flexion_deg + 1e-9)
+            .map(peak_tibiofemoral_force)
+            .reduce(f64::max),
     }
+}
+
+/// The largest force of the tibiofemoral bundles (the patellar tendon, PM and PL, excluded).
+fn peak_tibiofemoral_force(s: &Sample) -> f64 {
+    crate::model::LIGAMENT_NAMES
+        .iter()
+        .zip(&s.ligament_force_n)
+        .filter(|(n, _)| !matches!(**n, "PM" | "PL"))
+        .map(|(_, &f)| f)
+        .fold(0.0, f64::max)
 }
 
 /// The model's value of every target (NaN where a run failed), and the runs' results.

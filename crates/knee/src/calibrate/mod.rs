@@ -69,7 +69,7 @@ pub fn residuals(targets: &[Target], values: &[f64]) -> Vec<f64> {
     targets
         .iter()
         .zip(values)
-        .map(|(t, &v)| t.weight.sqrt() * (v - t.value) / t.sigma())
+        .map(|(t, &v)| t.residual(v))
         .collect()
 }
 

@@ -37,6 +37,32 @@ pub enum Quantity {
     ExternalRotationDeg,
     InternalExternalTotalDeg,
     TibialInternalRotationDeg,
+    /// The largest force of any tibiofemoral bundle over the passive path 0 → `flexion_deg`.
+    PeakBundleForceN,
+}
+
+/// What a laxity is measured from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeasuredFrom {
+    /// The unloaded pose of the same knee state at the same flexion.
+    #[default]
+    OwnRest,
+    /// The unloaded pose of the intact knee at the same flexion (the path of passive flexion
+    /// that robotic protocols record before any structure is cut).
+    IntactRest,
+}
+
+/// How a model value inside the published band is scored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scoring {
+    /// Residual (model − value)/σ everywhere.
+    #[default]
+    Value,
+    /// Zero inside [low, high], the distance to the nearer edge over σ outside: a limit, not
+    /// a measured mean.
+    Band,
 }
 
 impl Quantity {
@@ -49,7 +75,7 @@ impl Quantity {
             InternalRotationDeg | ExternalRotationDeg | InternalExternalTotalDeg => {
                 TestName::InternalExternal
             }
-            TibialInternalRotationDeg => TestName::PassiveFlexion,
+            TibialInternalRotationDeg | PeakBundleForceN => TestName::PassiveFlexion,
         }
     }
 
@@ -57,13 +83,15 @@ impl Quantity {
         use Quantity::*;
         match self {
             AnteriorTranslationMm | PosteriorTranslationMm => "mm",
+            PeakBundleForceN => "N",
             _ => "deg",
         }
     }
 }
 
 /// One published value. Beside the fixed schema a target may carry `provenance`,
-/// `reference` and `subjects` (kept, not used by the fit); any other key is rejected.
+/// `reference` and `subjects` (kept, not used by the fit), `measured_from` (own rest by
+/// default) and `scoring` (value by default); any other key is rejected.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Target {
@@ -88,6 +116,10 @@ pub struct Target {
     #[serde(default)]
     pub reference: String,
     #[serde(default)]
+    pub measured_from: MeasuredFrom,
+    #[serde(default)]
+    pub scoring: Scoring,
+    #[serde(default)]
     pub subjects: String,
 }
 
@@ -99,6 +131,19 @@ impl Target {
     /// The residual's scale: half the published band (mean ± 1 SD gives the SD).
     pub fn sigma(&self) -> f64 {
         0.5 * (self.high - self.low)
+    }
+
+    /// The spread-scaled, weighted residual of a model value.
+    pub fn residual(&self, model: f64) -> f64 {
+        let miss = match self.scoring {
+            Scoring::Value => model - self.value,
+            Scoring::Band if model < self.low => model - self.low,
+            Scoring::Band if model > self.high => model - self.high,
+            // A failed run (NaN) stays NaN.
+            Scoring::Band if model.is_nan() => f64::NAN,
+            Scoring::Band => 0.0,
+        };
+        self.weight.sqrt() * miss / self.sigma()
     }
 
     /// Whether a model value lies in the published band.
@@ -182,6 +227,14 @@ pub fn parse(text: &str, file: &str) -> Result<Vec<Target>, CalibrateError> {
         if t.test != TestName::PassiveFlexion && t.load == 0.0 {
             return Err(bad(&t.id, "load must not be zero for a laxity test".into()));
         }
+        if t.measured_from == MeasuredFrom::IntactRest
+            && !(t.test == TestName::Drawer && t.knee == KneeName::AclDeficient)
+        {
+            return Err(bad(
+                &t.id,
+                "measured_from = \"intact_rest\" applies to drawer targets of the acl_deficient knee only".into(),
+            ));
+        }
         if t.citation.trim().is_empty() {
             return Err(bad(&t.id, "citation is empty".into()));
         }
@@ -230,6 +283,37 @@ method = "KT-1000"
                 .unwrap_err()
                 .to_string()
                 .contains("wieght")
+        );
+    }
+
+    #[test]
+    fn a_band_target_scores_only_outside_its_band() {
+        let limit = ONE
+            .replace("low = 4.0", "low = 0.0")
+            .replace("weight = 1.0", "weight = 1.0\nscoring = \"band\"");
+        let t = &parse(&limit, "t.toml").unwrap()[0];
+        // σ = (7.6 − 0)/2 = 3.8: zero inside, the excess over σ outside.
+        assert_eq!(t.residual(0.0), 0.0);
+        assert_eq!(t.residual(7.6), 0.0);
+        assert!((t.residual(9.5) - 0.5).abs() < 1e-12);
+        assert!(t.residual(f64::NAN).is_nan());
+        // A value target scores the distance to its mean everywhere.
+        let v = &parse(ONE, "t.toml").unwrap()[0];
+        assert!((v.residual(5.8 + 0.9) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn intact_rest_applies_to_acl_cut_drawers_only() {
+        let from_intact = ONE.replace(
+            "weight = 1.0",
+            "weight = 1.0\nmeasured_from = \"intact_rest\"",
+        );
+        let e = parse(&from_intact, "t.toml").unwrap_err().to_string();
+        assert!(e.contains("acl_deficient"), "{e}");
+        let cut = from_intact.replace("knee = \"intact\"", "knee = \"acl_deficient\"");
+        assert_eq!(
+            parse(&cut, "t.toml").unwrap()[0].measured_from,
+            MeasuredFrom::IntactRest
         );
     }
 }

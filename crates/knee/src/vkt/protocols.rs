@@ -128,6 +128,24 @@ fn ramp(
     Ok(out)
 }
 
+/// The unloaded equilibrium (under the compressive preload only) at `flexion_deg`, settled
+/// the way every test settles: the pose the test's relative kinematics refer to.
+pub fn rest(
+    fixture: &Fixture,
+    flexion_deg: f64,
+    compression_n: f64,
+) -> Result<Kinematics, VktError> {
+    let pre = BenchLoad {
+        compression: compression_n,
+        ..BenchLoad::default()
+    };
+    Ok(kinematics(&fixture.settle(
+        flexion_deg.to_radians(),
+        &pre,
+        SETTLE_STEP,
+    )?))
+}
+
 /// Runs a test with `steps` ramp steps per direction and a compressive preload.
 pub fn run(
     fixture: &Fixture,
