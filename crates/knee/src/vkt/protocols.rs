@@ -128,6 +128,14 @@ fn ramp(
     Ok(out)
 }
 
+/// The compressive preload alone.
+fn preload(compression_n: f64) -> BenchLoad {
+    BenchLoad {
+        compression: compression_n,
+        ..BenchLoad::default()
+    }
+}
+
 /// The unloaded equilibrium (under the compressive preload only) at `flexion_deg`, settled
 /// the way every test settles: the pose the test's relative kinematics refer to.
 pub fn rest(
@@ -135,15 +143,12 @@ pub fn rest(
     flexion_deg: f64,
     compression_n: f64,
 ) -> Result<Kinematics, VktError> {
-    let pre = BenchLoad {
-        compression: compression_n,
-        ..BenchLoad::default()
-    };
-    Ok(kinematics(&fixture.settle(
+    let s = fixture.settle(
         flexion_deg.to_radians(),
-        &pre,
+        &preload(compression_n),
         SETTLE_STEP,
-    )?))
+    )?;
+    Ok(kinematics(&s))
 }
 
 /// Runs a test with `steps` ramp steps per direction and a compressive preload.
@@ -154,10 +159,7 @@ pub fn run(
     compression_n: f64,
     steps: usize,
 ) -> Result<TestResult, VktError> {
-    let pre = BenchLoad {
-        compression: compression_n,
-        ..BenchLoad::default()
-    };
+    let pre = preload(compression_n);
     let test = kind.name();
     let two_sided = |flexion_deg: f64,
                      end: f64,
