@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what kneesim needs, idempotently: Debian packages (chromium: the 3D view's browser
-# test) and the Python venv with fmpy.
+# test), the Python venv with fmpy, pandas, dask.distributed, maturin and the notebook runner,
+# and the kneesim Python package itself (python/, rebuilt only when its sources changed).
 # Safe to run any number of times; does nothing when everything is present.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,13 +19,14 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 venv="$root/.venv"
-PY_PACKAGES=(fmpy numpy pytest)
+PY_PACKAGES=(fmpy numpy pytest pandas matplotlib "dask[distributed]" maturin nbclient nbformat ipykernel)
 # A venv whose creation was interrupted has a python but no pip: create it again.
 if ! "$venv/bin/python" -m pip --version >/dev/null 2>&1; then
   echo "setup: creating Python venv in $venv"
   python3 -m venv --clear "$venv"
 fi
-if ! "$venv/bin/python" -c "import fmpy, numpy, pytest" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import fmpy, numpy, pytest, pandas, matplotlib, distributed, nbclient, nbformat, ipykernel" 2>/dev/null \
+  || [ ! -x "$venv/bin/maturin" ]; then
   echo "setup: installing ${PY_PACKAGES[*]} into $venv"
   "$venv/bin/python" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 fi
@@ -32,6 +34,26 @@ fi
 # cannot install it, those tests read the files with their own parser of the format.
 if ! "$venv/bin/python" -c "import opensim" 2>/dev/null; then
   echo "setup: installing opensim into $venv (optional)"
-  "$venv/bin/pip" install -q --disable-pip-version-check opensim \
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check opensim \
     || echo "setup: opensim is not installable here; the OpenSim file tests use their own parser"
+fi
+
+# The kneesim Python package: built with maturin into the venv (an editable install: the
+# extension module lands in python/kneesim/). Skipped when nothing it is built from changed.
+# The dev profile: the same artefacts as test.sh's `cargo build --workspace`.
+stamp="$venv/.kneesim-python-stamp"
+changed=""
+if [ -f "$stamp" ] && "$venv/bin/python" -c "import kneesim._native" 2>/dev/null; then
+  changed="$(find "$root/python" "$root/crates" "$root/models" "$root/Cargo.toml" "$root/Cargo.lock" \
+    -newer "$stamp" -type f -not -name '*.so' -not -path '*/__pycache__/*' -print -quit)"
+else
+  changed="yes"
+fi
+if [ -n "$changed" ]; then
+  echo "setup: building the kneesim Python package (maturin develop)"
+  # Stamped with the time the build starts: a source edited during it counts as changed.
+  touch "$stamp.new"
+  (cd "$root/python" && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" \
+    "$venv/bin/maturin" develop --quiet)
+  mv "$stamp.new" "$stamp"
 fi

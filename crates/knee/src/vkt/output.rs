@@ -95,19 +95,38 @@ pub fn write_csv(path: &Path, results: &[TestResult]) -> Result<(), VktError> {
         return Ok(());
     };
     let err = |e: series::SeriesError| io_err(path, e);
-    let mut w = Writer::create(path, &csv_columns(&first.kind)).map_err(err)?;
+    let w = Writer::create(path, &csv_columns(&first.kind)).map_err(err)?;
+    write_rows(w, results).map_err(err)
+}
+
+/// The same CSV as [`write_csv`], as text (for callers that keep it in memory).
+pub fn csv_text(results: &[TestResult]) -> Result<String, VktError> {
+    let Some(first) = results.first() else {
+        return Ok(String::new());
+    };
+    let mut buf = Vec::new();
+    let label = "virtual test CSV";
+    let err = |e: series::SeriesError| io_err(Path::new(label), e);
+    let w = Writer::new(&mut buf, label, &csv_columns(&first.kind)).map_err(err)?;
+    write_rows(w, results).map_err(err)?;
+    String::from_utf8(buf).map_err(|e| io_err(Path::new(label), e))
+}
+
+fn write_rows<W: std::io::Write>(
+    mut w: Writer<W>,
+    results: &[TestResult],
+) -> Result<(), series::SeriesError> {
     for r in results {
         for b in &r.branches {
             for s in &b.samples {
                 let values = row(&r.kind, s);
                 let mut cells = vec![Cell::Text(&r.knee), Cell::Text(&b.name)];
                 cells.extend(values.iter().map(|x| Cell::Real(*x)));
-                w.row(&cells).map_err(err)?;
+                w.row(&cells)?;
             }
         }
     }
-    w.finish().map_err(err)?;
-    Ok(())
+    w.finish().map(|_| ())
 }
 
 fn forces(s: &Sample) -> Value {

@@ -1,0 +1,27 @@
+"""kneesim from Python: the knee of Shin, Chaudhari & Andriacchi (2007) under landing loads.
+
+    import kneesim
+    df, summary = kneesim.simulate(posterior_ratio=0.1, set={"ligaments.ACLa.stiffness_scale": 0.5})
+    m = kneesim.model.load(); m["loads"]["posterior_ratio"] = 0.2; kneesim.simulate(model=m)
+    samples = kneesim.montecarlo({"loads.posterior_ratio": "uniform(0,0.3)"}, samples=100)
+    kneesim.vkt.drawer(flexion=25, force=134)
+
+Every error is a `KneesimError` (subclasses `ModelError`, `SimulationError`, `StudyError`)
+with the same message as the command line's. The knee runs without the GIL, so Python threads
+can run studies side by side. Distributed studies: `kneesim.dask` (needs dask.distributed).
+"""
+from ._native import KneesimError, ModelError, SimulationError, StudyError
+from . import model, vkt
+from .landing import simulate
+from .sampling import montecarlo
+
+__all__ = [
+    "KneesimError",
+    "ModelError",
+    "SimulationError",
+    "StudyError",
+    "model",
+    "vkt",
+    "simulate",
+    "montecarlo",
+]

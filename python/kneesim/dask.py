@@ -1,0 +1,109 @@
+"""Distributed studies on dask.distributed.
+
+By default a `LocalCluster` of worker processes on this machine; with `address="tcp://host:8786"`
+any cluster whose workers have this kneesim installed; or an existing `client`. The samples are
+drawn here, from the seed, exactly as the local study draws them, and each is run on a worker:
+the results equal the local run's, sample for sample.
+
+A task whose worker dies is given to another worker by the scheduler (up to dask's
+`distributed.scheduler.allowed-failures` deaths), then run again alone up to `retries` times;
+after that its row is marked failed with the reason, never dropped.
+"""
+import contextlib
+
+from distributed import Client, KilledWorker, LocalCluster, as_completed
+
+from . import _native
+from . import model as _model
+from .sampling import design, frame, vary_list
+
+
+@contextlib.contextmanager
+def connect(address=None, client=None, n_workers=None):
+    """A client: `client` itself, one connected to the scheduler at `address`, or one on a new
+    LocalCluster of `n_workers` single-threaded worker processes (default: one per core),
+    closed on exit."""
+    if client is not None:
+        yield client
+        return
+    if address is not None:
+        with Client(address) as c:
+            yield c
+        return
+    with LocalCluster(
+        n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster, Client(cluster) as c:
+        yield c
+
+
+def _outcome(future):
+    """`(result, None)` or `(None, reason)`, and whether the sample was lost with a worker.
+    A result lost with a worker after it was computed is recomputed by the scheduler: waiting
+    on the future waits for that."""
+    try:
+        return (future.result(), None), False
+    except KilledWorker as e:
+        return (None, f"{type(e).__name__}: {e}"), True
+    except Exception as e:  # the task itself raised: its reason is its row
+        return (None, f"{type(e).__name__}: {e}"), False
+
+
+def map_samples(func, samples, *, address=None, client=None, n_workers=None, retries=2):
+    """Runs `func(sample)` for every sample on the cluster; returns `(result, None)` or
+    `(None, reason)` per sample, in the order given. `func` must be importable on the workers
+    (a module-level function).
+
+    The scheduler already moves the task of a dying worker to another one; a task it gives up
+    on (`KilledWorker`: its workers died `distributed.scheduler.allowed-failures` + 1 times,
+    possibly for a neighbour's fault) is run again, alone, up to `retries` times, so that a
+    sample that kills every worker it runs on fails by itself and takes no other with it.
+    """
+    samples = list(samples)
+    with connect(address, client, n_workers) as c:
+        futures = c.map(func, samples, pure=False)
+        index = {f.key: i for i, f in enumerate(futures)}
+        out, lost = [None] * len(samples), []
+        # Each result comes to this process as soon as it is done, so that a later death of
+        # the worker that computed it cannot take it along.
+        for f in as_completed(futures):
+            i = index[f.key]
+            out[i], was_lost = _outcome(f)
+            if was_lost:
+                lost.append(i)
+        del futures
+        for _ in range(retries):
+            still = []
+            for i in lost:
+                out[i], was_lost = _outcome(c.submit(func, samples[i], pure=False))
+                if was_lost:
+                    still.append(i)
+            lost = still
+        return out
+
+
+def _portable(model, set):
+    """The model as a self-contained spec (its JSON, not a path only this machine has)."""
+    m = model if isinstance(model, dict) else _model.load(model)
+    return _model.spec(m), _model.sets(set)
+
+
+def _montecarlo_sample(task):
+    spec, sets, keys, index, inputs = task
+    return _native.montecarlo_run_sample(spec, sets, keys, index, inputs)
+
+
+def montecarlo(vary, samples=100, seed=0, lhs=False, model=None, set=None, *,
+               address=None, client=None, n_workers=None, retries=2):
+    """`kneesim.montecarlo` on a Dask cluster: the same DataFrame, sample for sample."""
+    spec, sets = _portable(model, set)
+    pairs = vary_list(vary)
+    keys = [k for k, _ in pairs]
+    draws = _native.montecarlo_draw(spec, sets, design(pairs, samples, seed, lhs))
+    tasks = [(spec, sets, keys, i, x) for i, x in enumerate(draws)]
+    done = map_samples(_montecarlo_sample, tasks, address=address, client=client,
+                       n_workers=n_workers, retries=retries)
+    rows = [
+        row if row is not None else (i, x, None, f"lost on the cluster: {why}")
+        for (row, why), (_, _, _, i, x) in zip(done, tasks)
+    ]
+    return frame(keys, rows)

@@ -1,0 +1,87 @@
+//! `kneesim._native`: the knee for Python. Plain values cross the boundary (numbers, strings,
+//! lists, JSON text); `python/kneesim/` turns them into DataFrames and dicts. Every call
+//! releases the GIL while the knee runs and turns errors and panics into `KneesimError`
+//! subclasses (`errors::detached`).
+mod errors;
+mod spec;
+mod study;
+mod vkt;
+
+use pyo3::prelude::*;
+
+use errors::{Failure, detached};
+use kneesim::model::DEFAULT_MODEL_TOML;
+use kneesim::sim::{channels, run_landing};
+use spec::ModelSpec;
+
+/// The loaded model of `spec` (with `sets`) as JSON, with its source name and the directory
+/// its relative paths start from.
+#[pyfunction]
+fn model_json(
+    py: Python<'_>,
+    spec: ModelSpec,
+    sets: Vec<(String, f64)>,
+) -> PyResult<(String, String, Option<String>)> {
+    detached(py, move || {
+        let lm = spec.load(&sets)?;
+        let json = serde_json::to_string(&lm.model)
+            .map_err(|e| Failure::Model(format!("{}: {e}", lm.source)))?;
+        let dir = lm.base_dir.map(|d| d.display().to_string());
+        Ok((json, lm.source, dir))
+    })
+}
+
+/// The text of the built-in model file.
+#[pyfunction]
+fn default_model_toml() -> &'static str {
+    DEFAULT_MODEL_TOML
+}
+
+/// Output channels: (name, SI unit, description), in column order.
+#[pyfunction]
+fn channel_table() -> Vec<(&'static str, &'static str, &'static str)> {
+    channels()
+        .iter()
+        .map(|c| (c.name, c.unit, c.description))
+        .collect()
+}
+
+/// A run's sampled outputs: time (s), one column per channel (SI), the impact start (s)
+/// and the summary as JSON.
+type Simulated = (Vec<f64>, Vec<Vec<f64>>, f64, String);
+
+/// One landing run; a solver failure raises `SimulationError` naming where it stopped.
+#[pyfunction]
+fn simulate(py: Python<'_>, spec: ModelSpec, sets: Vec<(String, f64)>) -> PyResult<Simulated> {
+    detached(py, move || {
+        let lm = spec.load(&sets)?;
+        let r = run_landing(&lm)?;
+        if let Some(f) = &r.failure {
+            return Err(Failure::Simulation(format!(
+                "{}: solver failed: {f}",
+                lm.source
+            )));
+        }
+        let columns = (0..channels().len())
+            .map(|j| r.values.iter().map(|row| row[j]).collect())
+            .collect();
+        let summary = serde_json::to_string(&r.summary)
+            .map_err(|e| Failure::Simulation(format!("summary: {e}")))?;
+        Ok((r.time, columns, lm.model.loads.impact.start_s, summary))
+    })
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("KneesimError", py.get_type::<errors::KneesimError>())?;
+    m.add("ModelError", py.get_type::<errors::ModelError>())?;
+    m.add("SimulationError", py.get_type::<errors::SimulationError>())?;
+    m.add("StudyError", py.get_type::<errors::StudyError>())?;
+    m.add_function(wrap_pyfunction!(model_json, m)?)?;
+    m.add_function(wrap_pyfunction!(default_model_toml, m)?)?;
+    m.add_function(wrap_pyfunction!(channel_table, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    study::register(m)?;
+    vkt::register(m)
+}

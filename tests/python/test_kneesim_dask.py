@@ -1,0 +1,76 @@
+"""kneesim.dask: a Monte Carlo study on a LocalCluster of 2 worker processes gives the local
+run's rows sample for sample, also when one worker is killed mid-study; a sample whose worker
+dies every time is marked failed, not dropped."""
+import os
+import signal
+import threading
+
+import pytest
+
+distributed = pytest.importorskip("distributed")
+
+import dask  # noqa: E402
+
+import kneesim  # noqa: E402
+import kneesim.dask as kd  # noqa: E402
+
+SHORT = {"solver.t_end_s": 0.025}
+VARY = {"loads.posterior_ratio": "uniform(0,0.3)", "cables.quadriceps.stiffness_n_per_mm": "uniform(1000,2000)"}
+N = 16
+
+
+@pytest.fixture(scope="module")
+def client():
+    # One death of a task's worker is allowed; the second marks the sample failed.
+    with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                      dashboard_address=None) as cluster:
+            with distributed.Client(cluster) as c:
+                yield c
+
+
+def same_rows(a, b):
+    assert list(a.columns) == list(b.columns)
+    assert a[["sample", *VARY, "status"]].equals(b[["sample", *VARY, "status"]])
+    for col in kneesim._native.peak_names():
+        assert (a[col] == b[col]).all(), col
+
+
+def test_a_killed_worker_loses_no_sample(client):
+    local = kneesim.montecarlo(VARY, samples=N, seed=3, lhs=True, set=SHORT)
+    assert (local["status"] == "ok").all(), local["error"].tolist()
+    pids = list(client.run(os.getpid).values())
+    assert len(pids) == 2
+    stop, killed = threading.Event(), threading.Event()
+
+    def kill_when_running():
+        # Kill one worker as soon as it runs a sample: the others are queued or in flight.
+        while not stop.is_set():
+            if any(client.processing().values()):
+                os.kill(pids[0], signal.SIGKILL)
+                killed.set()
+                return
+            stop.wait(0.005)
+
+    t = threading.Thread(target=kill_when_running, daemon=True)
+    t.start()
+    remote = kd.montecarlo(VARY, samples=N, seed=3, lhs=True, set=SHORT, client=client)
+    stop.set()
+    t.join()
+    assert killed.is_set(), "the study ended before a worker could be killed"
+    same_rows(local, remote)
+    client.wait_for_workers(2, timeout=60)
+    assert pids[0] not in client.run(os.getpid).values()
+
+
+def _die_on_three(x):
+    if x == 3:
+        os._exit(1)
+    return x * x
+
+
+def test_a_sample_that_kills_its_worker_every_time_is_marked_failed(client):
+    out = kd.map_samples(_die_on_three, range(5), client=client, retries=1)
+    assert [r for r, _ in out] == [0, 1, 4, None, 16]
+    assert "KilledWorker" in out[3][1]
+    client.wait_for_workers(2, timeout=60)

@@ -1,0 +1,36 @@
+"""kneesim.vkt: the virtual knee tests from Python, as `kneesim test`."""
+import pytest
+
+import kneesim
+
+
+def test_drawer_cut_acl_knee_is_looser():
+    df, summary = kneesim.vkt.drawer(flexion=25, force=60, steps=4)
+    knees = list(df["knee"].unique())
+    assert len(knees) == 2 and knees[0] == "intact"
+    assert df.attrs["units"]["knee.anterior_translation_change"] == "m"
+    last = df.groupby("knee")["knee.anterior_translation_change"].last()
+    intact, cut = last[knees[0]], last[knees[1]]
+    # Without the ACL the tibia translates further forward under the same force.
+    assert cut > intact + 1e-3
+    assert 0.0 < intact < 10e-3
+    # The ramp: 0 to 60 N in 4 steps (plus the unloaded pose).
+    first = df[df["knee"] == knees[0]]
+    assert first["load.anterior_force"].max() == pytest.approx(60.0)
+    assert len(first) == 5
+    # The summary's key figure is the CSV's last anterior translation, in mm.
+    figures = summary["knees"][0]["figures"]
+    assert figures["anterior_translation_mm"] == pytest.approx(1e3 * intact, abs=1e-3)
+    # The cut knee carries no ACL force; the intact one does at 60 N.
+    cut_rows = df[df["knee"] == knees[1]]
+    assert (cut_rows["ligament.ACLa.force"].abs() < 1e-9).all()
+    assert first["ligament.ACLa.force"].iloc[-1] + first["ligament.ACLp.force"].iloc[-1] > 10.0
+
+
+def test_other_tests_run_and_bad_names_raise():
+    df, s = kneesim.vkt.varus_valgus(moment=5, steps=2, only="intact")
+    assert set(df["branch"]) == {"valgus", "varus"}
+    with pytest.raises(kneesim.KneesimError, match="unknown ligament `ACLx`"):
+        kneesim.vkt.drawer(cut="ACLx", steps=2)
+    with pytest.raises(kneesim.StudyError, match="only"):
+        kneesim.vkt.drawer(only="both", steps=2)
