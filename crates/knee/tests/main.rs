@@ -3,6 +3,7 @@
 //! line here (Cargo.toml has autotests = false).
 mod equilibrium_cache;
 mod from_osim;
+mod knee_before_landing;
 mod landing_accuracy;
 mod landing_physics;
 mod landing_scenarios;

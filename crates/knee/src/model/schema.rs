@@ -138,6 +138,14 @@ pub struct Condyle {
     pub sagittal_radius_mm: f64,
     pub coronal_radius_mm: f64,
     pub center_z_mm: f64,
+    /// Posterior (flexion-facet) sagittal radius: beyond `flexion_facet_from_deg` the profile
+    /// continues on this smaller circle, tangent to the first (absent: one circle).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flexion_facet_radius_mm: Option<f64>,
+    /// Where the flexion facet starts: the angle of the profile normal from the femoral −y
+    /// (distal) toward −x (posterior), degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flexion_facet_from_deg: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -104,6 +104,7 @@ impl Checker<'_> {
             ));
         }
         self.finite(&format!("{key}.condyle.center_z_mm"), c.condyle.center_z_mm)?;
+        self.flexion_facet(key, &c.condyle)?;
         self.point(&format!("{key}.plateau.vertex_mm"), &c.plateau.vertex_mm)?;
         self.finite(
             &format!("{key}.plateau.posterior_slope_deg"),
@@ -118,6 +119,43 @@ impl Checker<'_> {
             c.plateau.coronal_radius_mm,
         )?;
         self.law(&format!("{key}.law"), &c.law)
+    }
+
+    /// The flexion facet: both keys or neither, its radius between the coronal and the
+    /// sagittal radius (a smaller circle inside the first, tube fitting), its start in 0-120°.
+    fn flexion_facet(&self, key: &str, c: &Condyle) -> Result<(), ModelError> {
+        let k = |name: &str| format!("{key}.condyle.{name}");
+        match (c.flexion_facet_radius_mm, c.flexion_facet_from_deg) {
+            (None, None) => Ok(()),
+            (Some(r), Some(from)) => {
+                self.positive(&k("flexion_facet_radius_mm"), r)?;
+                if !(r > c.coronal_radius_mm && r <= c.sagittal_radius_mm) {
+                    return Err(self.err(
+                        &k("flexion_facet_radius_mm"),
+                        format!(
+                            "must lie above the coronal radius ({}) and not above the sagittal radius ({}), found {r}",
+                            c.coronal_radius_mm, c.sagittal_radius_mm
+                        ),
+                    ));
+                }
+                self.finite(&k("flexion_facet_from_deg"), from)?;
+                if !(0.0..=120.0).contains(&from) {
+                    return Err(self.err(
+                        &k("flexion_facet_from_deg"),
+                        format!("must lie in 0-120 degrees, found {from}"),
+                    ));
+                }
+                Ok(())
+            }
+            (Some(_), None) => Err(self.err(
+                &k("flexion_facet_from_deg"),
+                "is needed with flexion_facet_radius_mm",
+            )),
+            (None, Some(_)) => Err(self.err(
+                &k("flexion_facet_radius_mm"),
+                "is needed with flexion_facet_from_deg",
+            )),
+        }
     }
 }
 

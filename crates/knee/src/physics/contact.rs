@@ -86,6 +86,53 @@ pub struct Condyle {
     pub center: Vector3<f64>,
     pub spine_radius: f64,
     pub tube_radius: f64,
+    /// The posterior part of the profile, when it is a second, smaller circle.
+    pub facet: Option<FlexionFacet>,
+}
+
+/// The flexion facet: a smaller spine circle, internally tangent to the condyle's at the
+/// junction, that carries the profile posterior of it (the two-circle sagittal condyle of
+/// Iwaki, Pinskerova & Freeman 2000). Same tube radius. Femur frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlexionFacet {
+    pub center: Vector3<f64>,
+    pub spine_radius: f64,
+    /// Unit direction from the condyle's centre through the junction (sagittal plane).
+    pub junction: Vector3<f64>,
+}
+
+impl Condyle {
+    /// The condyle whose profile is given by two circles, tangent at the direction
+    /// `from` (rad from the femoral −y toward −x): the facet's centre lies on that ray,
+    /// `radius − facet_radius` from the first centre (radii of the surface, not the spine).
+    pub fn with_flexion_facet(mut self, facet_radius: f64, from: f64) -> Self {
+        let junction = Vector3::new(-from.sin(), -from.cos(), 0.0);
+        let outer = self.spine_radius + self.tube_radius;
+        self.facet = Some(FlexionFacet {
+            center: self.center + junction * (outer - facet_radius),
+            spine_radius: facet_radius - self.tube_radius,
+            junction,
+        });
+        self
+    }
+
+    /// Whether a spine point (femur frame) lies on the flexion facet's side of the junction.
+    pub fn on_facet(&self, spine_point: &Vector3<f64>) -> Option<FlexionFacet> {
+        let f = self.facet?;
+        let u = spine_point - self.center;
+        // sin(θj − θ) < 0 ⇔ the point lies past the junction, toward posterior.
+        (f.junction.x * u.y - f.junction.y * u.x < 0.0).then_some(f)
+    }
+
+    /// The facet as a one-circle condyle.
+    pub fn facet_condyle(&self, f: &FlexionFacet) -> Condyle {
+        Condyle {
+            center: f.center,
+            spine_radius: f.spine_radius,
+            tube_radius: self.tube_radius,
+            facet: None,
+        }
+    }
 }
 
 /// Condyle (in the tibia frame: its spine centre and the femoral z axis) against a plateau.
@@ -157,6 +204,26 @@ pub fn condyle_on_plateau(
     }
 }
 
+/// The condyle's whole sagittal profile against a plateau, in the tibia frame: the first
+/// circle, or past the junction the flexion facet's. `in_tibia` and `in_femur` map points of
+/// the femur frame into the tibia frame and back; `axis` is the femoral z axis in the tibia
+/// frame. Both circles share the point and normal at the junction, so the depth is C1
+/// across it.
+pub fn profile_on_plateau(
+    in_tibia: impl Fn(&Vector3<f64>) -> Vector3<f64>,
+    in_femur: impl Fn(&Vector3<f64>) -> Vector3<f64>,
+    axis: Vector3<f64>,
+    c: &Condyle,
+    p: &Plateau,
+) -> ContactGeometry {
+    let g = condyle_on_plateau(in_tibia(&c.center), axis, c, p);
+    let spine = g.point + g.normal * (c.tube_radius - 0.5 * g.depth);
+    match c.on_facet(&in_femur(&spine)) {
+        Some(f) => condyle_on_plateau(in_tibia(&f.center), axis, &c.facet_condyle(&f), p),
+        None => g,
+    }
+}
+
 /// Newton iterations of the condyle-plateau search (it converges in 3–4).
 const MAX_CONTACT_ITERATIONS: usize = 20;
 
@@ -222,6 +289,7 @@ mod tests {
             center: Vector3::new(0.0, 0.0, 0.0),
             spine_radius: 0.015,
             tube_radius: 0.015,
+            facet: None,
         };
         let p = Plateau {
             x0: 0.0,
@@ -261,6 +329,7 @@ mod tests {
             center: Vector3::new(0.004, 0.002, -0.001),
             spine_radius: 0.0276,
             tube_radius: 0.0148,
+            facet: None,
         };
         let p = Plateau {
             x0: 0.002,
@@ -308,6 +377,70 @@ mod tests {
                 dist(a, dx, dz)
             );
         }
+    }
+
+    #[test]
+    fn two_circle_profile_follows_the_flexion_facet_past_the_junction() {
+        // Medial condyle of the default model (unscaled mm → m): first circle R = 27.6 mm
+        // about (3.4, 5.0), flexion facet R = 20.6 mm from 50.5°. A flat plateau turned by θ
+        // about z (the knee flexed by θ) touches the profile where its normal points; the
+        // depth is the tube radius minus the distance from the right spine point, so the
+        // profile's support h(θ) = n·c + R follows the first circle before the junction and
+        // the facet after it.
+        let mm = 1e-3;
+        let c = Condyle {
+            center: Vector3::new(3.4, 5.0, 0.0) * mm,
+            spine_radius: (27.6 - 14.8) * mm,
+            tube_radius: 14.8 * mm,
+            facet: None,
+        }
+        .with_flexion_facet(20.6 * mm, 50.5f64.to_radians());
+        let f = c.facet.unwrap();
+        let support =
+            |th: f64, center: Vector3<f64>, r: f64| -th.sin() * center.x - th.cos() * center.y + r;
+        let depth_at = |th: f64| {
+            // Plateau 25 mm below the origin of a tibia frame turned by −θ about z (the knee
+            // flexed by θ): femur points map into it by the rotation +θ.
+            let rot = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), th);
+            let p = Plateau {
+                x0: 0.0,
+                z0: 0.0,
+                y0: -0.025,
+                tan_slope: 0.0,
+                kx: 0.0,
+                kz: 0.0,
+            };
+            let back = rot.inverse();
+            profile_on_plateau(|q| rot * q, |q| back * q, Vector3::z(), &c, &p).depth
+        };
+        for deg in [0.0f64, 20.0, 45.0, 50.0, 51.0, 60.0, 90.0, 120.0] {
+            let th = deg.to_radians();
+            let h = if deg < 50.5 {
+                support(th, c.center, 27.6 * mm)
+            } else {
+                support(th, f.center, 20.6 * mm)
+            };
+            assert!(
+                (depth_at(th) - (h - 0.025)).abs() < 1e-9,
+                "{deg} deg: depth {} vs {}",
+                depth_at(th),
+                h - 0.025
+            );
+        }
+        // The facet lies inside the first circle: 1.2 mm less at 90°, 4.2 mm at 120°.
+        let gap = |deg: f64| {
+            let th = f64::to_radians(deg);
+            (support(th, c.center, 27.6 * mm) - support(th, f.center, 20.6 * mm)) / mm
+        };
+        assert!((gap(50.5)).abs() < 1e-9);
+        assert!((gap(90.0) - 7.0 * (1.0 - 39.5f64.to_radians().cos())).abs() < 1e-9);
+        assert!(gap(120.0) > 3.5, "{}", gap(120.0));
+        // C1 at the junction: the depth's slope is the same on both sides.
+        let j = 50.5f64.to_radians();
+        let e = 1e-5;
+        let left = (depth_at(j) - depth_at(j - e)) / e;
+        let right = (depth_at(j + e) - depth_at(j)) / e;
+        assert!((left - right).abs() < 1e-6, "{left} vs {right}");
     }
 
     #[test]

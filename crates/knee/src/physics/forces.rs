@@ -2,7 +2,7 @@
 //! gravity, the spin-holding spring and the external loads, gathered as generalized forces.
 use nalgebra::{Matrix3, Vector3};
 
-use super::contact::{ContactGeometry, condyle_on_plateau, facet_on_trochlea};
+use super::contact::{ContactGeometry, facet_on_trochlea, profile_on_plateau};
 use super::knee::{BodyId, Compartment, KneeModel, PatellofemoralSpec};
 use super::loads::Loads;
 use super::state::Bodies;
@@ -96,9 +96,10 @@ pub struct ForceContext<'a> {
 pub fn tf_geometry(bd: &Bodies, c: &Compartment) -> ContactGeometry {
     let (f, t) = (&bd.femur, &bd.tibia);
     let rt_inv = t.rot.transpose();
-    let center = rt_inv * (f.point(&c.condyle.center) - t.origin);
+    let in_tibia = |p: &Vector3<f64>| rt_inv * (f.point(p) - t.origin);
+    let in_femur = |p: &Vector3<f64>| f.rot.transpose() * (t.origin + t.rot * p - f.origin);
     let axis = rt_inv * (f.rot * Vector3::z());
-    let g = condyle_on_plateau(center, axis, &c.condyle, &c.plateau);
+    let g = profile_on_plateau(in_tibia, in_femur, axis, &c.condyle, &c.plateau);
     ContactGeometry {
         depth: g.depth,
         normal: t.rot * g.normal,

@@ -179,6 +179,11 @@ fn compartment(
         ) * mm,
         spine_radius: (cd.sagittal_radius_mm - cd.coronal_radius_mm) * mm,
         tube_radius: cd.coronal_radius_mm * mm,
+        facet: None,
+    };
+    let condyle = match (cd.flexion_facet_radius_mm, cd.flexion_facet_from_deg) {
+        (Some(r), Some(from)) => condyle.with_flexion_facet(r * mm, from.to_radians()),
+        _ => condyle,
     };
     let p = &c.plateau;
     let mut plateau = Plateau {

@@ -1,0 +1,118 @@
+//! The knee before the landing (issue 9): the two-circle condyle in deep passive flexion,
+//! and the ACL-deficient drawer measured from the intact knee's rest.
+use kneesim::calibrate::evaluate::{EvalOptions, evaluate};
+use kneesim::calibrate::targets;
+use kneesim::model::{DEFAULT_MODEL_TOML, LoadedModel};
+use kneesim::sim::run_landing;
+use kneesim::vkt::protocols::{TestKind, TestResult, rest, run};
+use kneesim::vkt::record::Sample;
+use kneesim::vkt::{Fixture, FixtureOptions, KneeState, LigamentEdit};
+
+/// The default knee with its condyles cut back to one sagittal circle each.
+fn one_circle() -> LoadedModel {
+    let text: String = DEFAULT_MODEL_TOML
+        .lines()
+        .filter(|l| !l.starts_with("flexion_facet_"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let lm = LoadedModel::from_toml_str(&text, "one-circle.toml", None).unwrap();
+    assert!(
+        lm.model
+            .contact
+            .medial
+            .condyle
+            .flexion_facet_radius_mm
+            .is_none()
+    );
+    lm
+}
+
+fn passive_flexion(lm: &LoadedModel) -> TestResult {
+    let f = Fixture::new(lm, FixtureOptions::default()).unwrap();
+    let kind = TestKind::PassiveFlexion {
+        from_deg: 0.0,
+        to_deg: 120.0,
+    };
+    run(&f, kind, "intact", 0.0, 24).unwrap()
+}
+
+/// The largest force of the 12 tibiofemoral bundles (the patellar tendon excluded).
+fn peak_bundle_force(s: &Sample) -> f64 {
+    s.ligament_force_n[..12].iter().copied().fold(0.0, f64::max)
+}
+
+/// The flexion facet (20.6/20.9 mm, from 50.5/59.5°) lies inside the one-circle arc past the
+/// junction: medially 1.2 mm at 90° and 4.2 mm at 120° (unscaled). Before the junction the
+/// two profiles are the same surface, so the passive path and the landing (condyle contact
+/// below 40°) do not move; in deep flexion the tibia comes closer to the femoral
+/// attachments and the bundles that the one circle overstretched relax.
+#[test]
+fn the_flexion_facet_relaxes_deep_flexion_and_leaves_the_landing_alone() {
+    let (two, one) = (LoadedModel::default_shin2007(), one_circle());
+    let (a, b) = (passive_flexion(&two), passive_flexion(&one));
+    let (sa, sb) = (&a.branches[0].samples, &b.branches[0].samples);
+    for (x, y) in sa.iter().zip(sb).filter(|(x, _)| x.load <= 45.0) {
+        let d = (x.kinematics.anterior_mm - y.kinematics.anterior_mm).abs();
+        assert!(d < 1e-6, "{} deg: paths differ by {d} mm", x.load);
+    }
+    let at = |s: &[Sample], deg: f64| peak_bundle_force(s.iter().find(|x| x.load >= deg).unwrap());
+    let (f120a, f120b) = (at(sa, 120.0), at(sb, 120.0));
+    assert!(
+        f120a < 0.8 * f120b,
+        "peak bundle force at 120 deg: two circles {f120a} N, one circle {f120b} N"
+    );
+    // The medial contact sits nearer the femoral flexion axis: the tibia rides higher.
+    let up = |s: &[Sample]| s.last().unwrap().kinematics.superior_mm;
+    assert!(up(sa) > up(sb) + 0.5, "{} vs {} mm", up(sa), up(sb));
+    let peak = |lm: &LoadedModel| {
+        let r = run_landing(lm).unwrap();
+        assert!(r.failure.is_none(), "{:?}", r.failure);
+        r.summary.peak_acl_relative_strain_pct
+    };
+    let (pa, pb) = (peak(&two), peak(&one));
+    assert!((pa - pb).abs() < 1e-9, "landing ACL peak {pa} vs {pb} %");
+}
+
+/// Drawer at 30° and 90 N on the ACL-deficient knee, read the way the calibration reads the
+/// KSSTA 2020 targets: from the intact knee's rest. That value is the cut knee's own drawer
+/// plus the forward shift of its rest; the collaterals and capsule bound it (an equilibrium
+/// exists, below 30 mm), and it exceeds the intact drawer.
+#[test]
+fn acl_deficient_drawer_from_the_intact_rest_adds_the_rest_shift_and_is_bounded() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/calibration/laxity_targets.toml"
+    );
+    let all = targets::load(std::path::Path::new(path)).unwrap();
+    let pick = |id: &str| all.iter().find(|t| t.id == id).unwrap().clone();
+    let from_intact = pick("drawer_ant_30_acl");
+    assert_eq!(from_intact.measured_from, targets::MeasuredFrom::IntactRest);
+    let own_rest = targets::Target {
+        measured_from: targets::MeasuredFrom::OwnRest,
+        id: "own".into(),
+        ..from_intact.clone()
+    };
+    let lm = LoadedModel::default_shin2007();
+    let picked = [from_intact, own_rest, pick("drawer_ant_30_intact")];
+    let e = evaluate(&lm, &picked, &EvalOptions::default());
+    assert!(e.failures.is_empty(), "{:?}", e.failures);
+    let [cut_intact, cut_own, intact] = [e.values[0], e.values[1], e.values[2]];
+    let opts = FixtureOptions::default();
+    let cut = KneeState::cut(&lm, &LigamentEdit::parse_cut("ACLa,ACLp").unwrap()).unwrap();
+    let cut_fixture = Fixture::new(&cut.model, opts.clone())
+        .unwrap()
+        .settling_from(&lm);
+    let shift = rest(&cut_fixture, 30.0, 0.0).unwrap().anterior_mm
+        - rest(&Fixture::new(&lm, opts).unwrap(), 30.0, 0.0)
+            .unwrap()
+            .anterior_mm;
+    assert!(
+        (cut_intact - (cut_own + shift)).abs() < 1e-6,
+        "{cut_intact} mm vs {cut_own} + {shift} mm"
+    );
+    assert!(shift > 0.0, "the cut knee's rest moved back by {shift} mm");
+    assert!(
+        cut_intact > intact + 5.0 && cut_intact < 30.0,
+        "ACL-cut {cut_intact} mm, intact {intact} mm"
+    );
+}
