@@ -3,6 +3,8 @@
     import kneesim
     df, summary = kneesim.simulate(posterior_ratio=0.1, set={"ligaments.ACLa.stiffness_scale": 0.5})
     m = kneesim.model.load(); m["loads"]["posterior_ratio"] = 0.2; kneesim.simulate(model=m)
+    bands, report = kneesim.validate()
+    df, report = kneesim.sweep("loads.posterior_ratio", [0, 0.1, 0.2, 0.3])
     samples = kneesim.montecarlo({"loads.posterior_ratio": "uniform(0,0.3)"}, samples=100)
     kneesim.vkt.drawer(flexion=25, force=134)
 
@@ -14,6 +16,7 @@ from ._native import KneesimError, ModelError, SimulationError, StudyError
 from . import model, vkt
 from .landing import simulate
 from .sampling import montecarlo
+from .studies import sweep, validate
 
 __all__ = [
     "KneesimError",
@@ -24,4 +27,6 @@ __all__ = [
     "vkt",
     "simulate",
     "montecarlo",
+    "validate",
+    "sweep",
 ]

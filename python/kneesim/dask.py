@@ -10,12 +10,14 @@ A task whose worker dies is given to another worker by the scheduler (up to dask
 after that its row is marked failed with the reason, never dropped.
 """
 import contextlib
+import json
 
 from distributed import Client, KilledWorker, LocalCluster, as_completed
 
 from . import _native
 from . import model as _model
 from .sampling import design, frame, vary_list
+from .studies import sweep_frame
 
 
 @contextlib.contextmanager
@@ -84,26 +86,55 @@ def map_samples(func, samples, *, address=None, client=None, n_workers=None, ret
 def _portable(model, set):
     """The model as a self-contained spec (its JSON, not a path only this machine has)."""
     m = model if isinstance(model, dict) else _model.load(model)
-    return _model.spec(m), _model.sets(set)
+    return _model.spec(m, set)
 
 
 def _montecarlo_sample(task):
-    spec, sets, keys, index, inputs = task
-    return _native.montecarlo_run_sample(spec, sets, keys, index, inputs)
+    spec, keys, index, inputs = task
+    return _native.montecarlo_run_sample(spec, keys, index, inputs)
 
 
 def montecarlo(vary, samples=100, seed=0, lhs=False, model=None, set=None, *,
                address=None, client=None, n_workers=None, retries=2):
     """`kneesim.montecarlo` on a Dask cluster: the same DataFrame, sample for sample."""
-    spec, sets = _portable(model, set)
+    spec = _portable(model, set)
     pairs = vary_list(vary)
     keys = [k for k, _ in pairs]
-    draws = _native.montecarlo_draw(spec, sets, design(pairs, samples, seed, lhs))
-    tasks = [(spec, sets, keys, i, x) for i, x in enumerate(draws)]
+    draws = _native.montecarlo_draw(spec, design(pairs, samples, seed, lhs))
+    tasks = [(spec, keys, i, x) for i, x in enumerate(draws)]
     done = map_samples(_montecarlo_sample, tasks, address=address, client=client,
                        n_workers=n_workers, retries=retries)
     rows = [
         row if row is not None else (i, x, None, f"lost on the cluster: {why}")
-        for (row, why), (_, _, _, i, x) in zip(done, tasks)
+        for (row, why), (_, _, i, x) in zip(done, tasks)
     ]
     return frame(keys, rows)
+
+
+def _sweep_value(task):
+    spec, param, value = task
+    _, rows, report = _native.sweep(spec, param, [value], 1)
+    return rows[0], json.loads(report)["runs"][0]
+
+
+def sweep(param, values, model=None, set=None, *, address=None, client=None, n_workers=None,
+          retries=2):
+    """`kneesim.sweep` on a Dask cluster, one task per value: the same `(df, report)`, row for
+    row; a value lost with its workers is a row with status "lost on the cluster: ..."."""
+    spec = _portable(model, set)
+    values = [float(v) for v in values]
+    labels = _native.sweep_check(spec, str(param), values)
+    tasks = [(spec, str(param), v) for v in values]
+    done = map_samples(_sweep_value, tasks, address=address, client=client,
+                       n_workers=n_workers, retries=retries)
+    header = [str(param), *_native.sweep_quantities(), "status"]
+    rows, runs = [], []
+    for (result, why), v, label in zip(done, values, labels):
+        if result is None:
+            rows.append((v, [None] * (len(header) - 2), f"lost on the cluster: {why}"))
+            runs.append({"label": label, "value": v, "status": "lost", "message": why,
+                         "summary": None})
+        else:
+            rows.append(result[0])
+            runs.append(result[1])
+    return sweep_frame(header, rows), {"param": str(param), "runs": runs}

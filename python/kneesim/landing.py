@@ -4,7 +4,7 @@ import json
 import pandas as pd
 
 from . import _native
-from .model import sets, spec
+from .model import spec
 
 # Named options and the model keys they set (as the command line's `simulate` flags).
 _NAMED = {
@@ -47,7 +47,7 @@ def simulate(
         internal_moment=internal_moment,
         t_end=t_end,
     )
-    time, columns, impact_start, summary = _native.simulate(spec(model), sets(ov))
+    time, columns, impact_start, summary = _native.simulate(spec(model, ov))
     table = _native.channel_table()
     data = {"time": time, "time_since_impact": [t - impact_start for t in time]}
     data.update({name: col for (name, _, _), col in zip(table, columns)})

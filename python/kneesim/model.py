@@ -21,7 +21,7 @@ class Model(dict):
 def load(path=None, set=None):
     """The model file at `path` (default: the built-in models/shin2007.toml), validated, with
     the `set={key: value}` overrides applied, as a `Model` dict."""
-    text, source, base_dir = _native.model_json(spec(path), sets(set))
+    text, source, base_dir = _native.model_json(spec(path, set))
     return Model(json.loads(text), source=source, base_dir=base_dir)
 
 
@@ -30,18 +30,20 @@ def default_toml():
     return _native.default_model_toml()
 
 
-def spec(model):
-    """What the native side loads: `(model_json, path, base_dir, source)`."""
+def spec(model, set=None):
+    """What the native side loads: `(model_json, path, base_dir, source, overrides)`."""
+    overrides = sets(set)
     if model is None:
-        return (None, None, None, None)
+        return (None, None, None, None, overrides)
     if isinstance(model, (str, os.PathLike)):
-        return (None, os.fspath(model), None, None)
+        return (None, os.fspath(model), None, None, overrides)
     if isinstance(model, dict):
         return (
             json.dumps(model),
             None,
             getattr(model, "base_dir", None),
             getattr(model, "source", "<model dict>"),
+            overrides,
         )
     raise TypeError(
         f"model must be None, a path or a model dict, not {type(model).__name__}"

@@ -2,7 +2,7 @@
 import pandas as pd
 
 from . import _native
-from .model import sets, spec
+from .model import spec
 
 
 def vary_list(vary):
@@ -45,6 +45,6 @@ def montecarlo(vary, samples=100, seed=0, lhs=False, model=None, set=None, jobs=
     pairs = vary_list(vary)
     keys = [k for k, _ in pairs]
     rows, rho = _native.montecarlo_run(
-        spec(model), sets(set), design(pairs, samples, seed, lhs), int(jobs)
+        spec(model, set), design(pairs, samples, seed, lhs), int(jobs)
     )
     return frame(keys, rows, rho)

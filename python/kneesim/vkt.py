@@ -12,14 +12,14 @@ cut/intact comparison, setup).
 import json
 
 from . import _native
-from .model import sets, spec
+from .model import spec
 from .series import read_csv
 
 
 def _run(test, a, b, *, posterior=False, model=None, set=None, cut="ACLa,ACLp", only=None,
          quadriceps=20.0, muscles=False, patella=True, compression=0.0, steps=20):
     text, summary = _native.vkt_run(
-        spec(model), sets(set), test, float(a), float(b), bool(posterior), str(cut), only,
+        spec(model, set), test, float(a), float(b), bool(posterior), str(cut), only,
         float(quadriceps), bool(muscles), bool(patella), float(compression), int(steps),
     )
     return read_csv(text), json.loads(summary)

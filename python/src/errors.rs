@@ -68,6 +68,12 @@ impl From<kneesim::study::montecarlo::MonteCarloError> for Failure {
     }
 }
 
+impl From<kneesim::study::StudyError> for Failure {
+    fn from(e: kneesim::study::StudyError) -> Self {
+        Failure::Study(e.to_string())
+    }
+}
+
 impl From<kneesim::vkt::VktError> for Failure {
     fn from(e: kneesim::vkt::VktError) -> Self {
         Failure::Study(e.to_string())

@@ -3,6 +3,7 @@
 //! releases the GIL while the knee runs and turns errors and panics into `KneesimError`
 //! subclasses (`errors::detached`).
 mod errors;
+mod reports;
 mod spec;
 mod study;
 mod vkt;
@@ -17,13 +18,9 @@ use spec::ModelSpec;
 /// The loaded model of `spec` (with `sets`) as JSON, with its source name and the directory
 /// its relative paths start from.
 #[pyfunction]
-fn model_json(
-    py: Python<'_>,
-    spec: ModelSpec,
-    sets: Vec<(String, f64)>,
-) -> PyResult<(String, String, Option<String>)> {
+fn model_json(py: Python<'_>, spec: ModelSpec) -> PyResult<(String, String, Option<String>)> {
     detached(py, move || {
-        let lm = spec.load(&sets)?;
+        let lm = spec.load()?;
         let json = serde_json::to_string(&lm.model)
             .map_err(|e| Failure::Model(format!("{}: {e}", lm.source)))?;
         let dir = lm.base_dir.map(|d| d.display().to_string());
@@ -52,9 +49,9 @@ type Simulated = (Vec<f64>, Vec<Vec<f64>>, f64, String);
 
 /// One landing run; a solver failure raises `SimulationError` naming where it stopped.
 #[pyfunction]
-fn simulate(py: Python<'_>, spec: ModelSpec, sets: Vec<(String, f64)>) -> PyResult<Simulated> {
+fn simulate(py: Python<'_>, spec: ModelSpec) -> PyResult<Simulated> {
     detached(py, move || {
-        let lm = spec.load(&sets)?;
+        let lm = spec.load()?;
         let r = run_landing(&lm)?;
         if let Some(f) = &r.failure {
             return Err(Failure::Simulation(format!(
@@ -82,6 +79,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(default_model_toml, m)?)?;
     m.add_function(wrap_pyfunction!(channel_table, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    reports::register(m)?;
     study::register(m)?;
     vkt::register(m)
 }

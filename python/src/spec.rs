@@ -9,20 +9,21 @@ use kneesim::model::{LoadedModel, Model};
 
 use super::errors::Failure;
 
-/// `(model_json, path, base_dir, source)` from `kneesim._spec`; at most one of `model_json`
-/// and `path` is set.
+/// `(model_json, path, base_dir, source, sets)` from `kneesim.model.spec`; at most one of
+/// `model_json` and `path` is set; `sets` are the `(key, value)` overrides in order.
 #[derive(Debug, Clone, FromPyObject)]
 pub struct ModelSpec(
     pub Option<String>,
     pub Option<String>,
     pub Option<String>,
     pub Option<String>,
+    pub Vec<(String, f64)>,
 );
 
 impl ModelSpec {
     /// The loaded, validated model with every override applied.
-    pub fn load(&self, sets: &[(String, f64)]) -> Result<LoadedModel, Failure> {
-        let ModelSpec(json, path, base_dir, source) = self;
+    pub fn load(&self) -> Result<LoadedModel, Failure> {
+        let ModelSpec(json, path, base_dir, source, sets) = self;
         let mut lm = match (json, path) {
             (Some(text), _) => {
                 let source = source.as_deref().unwrap_or("<model dict>");

@@ -44,15 +44,10 @@ fn peak_names() -> Vec<&'static str> {
 
 /// The samples of a design, checked against the model: one row per sample.
 #[pyfunction]
-fn montecarlo_draw(
-    py: Python<'_>,
-    spec: ModelSpec,
-    sets: Vec<(String, f64)>,
-    design: DesignArgs,
-) -> PyResult<Vec<Vec<f64>>> {
+fn montecarlo_draw(py: Python<'_>, spec: ModelSpec, design: DesignArgs) -> PyResult<Vec<Vec<f64>>> {
     detached(py, move || {
         let d = design.design()?;
-        montecarlo::check(&spec.load(&sets)?, &d)?;
+        montecarlo::check(&spec.load()?, &d)?;
         Ok(d.draw())
     })
 }
@@ -62,13 +57,12 @@ fn montecarlo_draw(
 fn montecarlo_run_sample(
     py: Python<'_>,
     spec: ModelSpec,
-    sets: Vec<(String, f64)>,
     keys: Vec<String>,
     index: usize,
     inputs: Vec<f64>,
 ) -> PyResult<Row> {
     detached(py, move || {
-        let base = spec.load(&sets)?;
+        let base = spec.load()?;
         let outcome = montecarlo::run_sample(&base, &keys, &inputs);
         Ok(row(index, inputs, outcome))
     })
@@ -79,13 +73,12 @@ fn montecarlo_run_sample(
 fn montecarlo_run(
     py: Python<'_>,
     spec: ModelSpec,
-    sets: Vec<(String, f64)>,
     design: DesignArgs,
     jobs: usize,
 ) -> PyResult<(Vec<Row>, Vec<f64>)> {
     detached(py, move || {
         let d = design.design()?;
-        let report = montecarlo::run(&spec.load(&sets)?, &d, jobs, &|| {})?;
+        let report = montecarlo::run(&spec.load()?, &d, jobs, &|| {})?;
         let rho = report.rank_correlations();
         let rows = report
             .rows

@@ -37,12 +37,11 @@ fn kind(test: &str, a: f64, b: f64, posterior: bool) -> Result<TestKind, Failure
 
 /// Runs one virtual test; returns its CSV text and summary.json text.
 #[pyfunction]
-#[pyo3(signature = (spec, sets, test, a, b, posterior, cut, only, quadriceps, muscles, patella, compression, steps))]
+#[pyo3(signature = (spec, test, a, b, posterior, cut, only, quadriceps, muscles, patella, compression, steps))]
 #[allow(clippy::too_many_arguments)]
 fn vkt_run(
     py: Python<'_>,
     spec: ModelSpec,
-    sets: Vec<(String, f64)>,
     test: String,
     a: f64,
     b: f64,
@@ -79,7 +78,7 @@ fn vkt_run(
             compression_n: compression,
             steps,
         };
-        let base = spec.load(&sets)?;
+        let base = spec.load()?;
         let run = bench::run(&base, &bench, &|_| {})?;
         let summary = output::summary(&run.results, bench::setup(&base.source, &bench, &run));
         let csv = output::csv_text(&run.results)?;

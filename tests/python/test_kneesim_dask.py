@@ -74,3 +74,15 @@ def test_a_sample_that_kills_its_worker_every_time_is_marked_failed(client):
     assert [r for r, _ in out] == [0, 1, 4, None, 16]
     assert "KilledWorker" in out[3][1]
     client.wait_for_workers(2, timeout=60)
+
+
+def test_a_sweep_on_the_cluster_equals_the_local_sweep(client):
+    values = [0.0, 0.05, 0.1, 0.2]
+    local, local_report = kneesim.sweep("loads.posterior_ratio", values, set=SHORT)
+    remote, remote_report = kd.sweep("loads.posterior_ratio", values, set=SHORT, client=client)
+    assert list(remote.columns) == list(local.columns)
+    assert remote.equals(local)
+    assert remote_report == local_report
+    assert local["peak_acl_relative_strain_pct"].iloc[0] > local["peak_acl_relative_strain_pct"].iloc[-1]
+    with pytest.raises(kneesim.StudyError, match="no values"):
+        kd.sweep("loads.posterior_ratio", [], client=client)

@@ -27,7 +27,7 @@ pub use run_files::{write_run, write_sweep, write_validation};
 pub use run_record::{RunRecord, write_model_record, write_poses, write_view_of};
 pub use summary_json::{TimeZero, read_summary, write_json, write_summary};
 pub use sweep_table::{SweepTable, sweep_table};
-pub use table::{markdown_table, text_table};
+pub use table::{HEADERS as TABLE_HEADERS, cells as table_cells, markdown_table, text_table};
 pub use timeseries::{columns as timeseries_columns, write_timeseries};
 pub use view::{Meshes, Motion, ViewError, default_mesh_dir, scene as view_scene, write_view};
 

@@ -2,7 +2,8 @@
 //! acceptance band, as aligned text (stdout) and as markdown (`validation.md`).
 use crate::study::bands::{BandResult, with_unit};
 
-const HEADERS: [&str; 6] = [
+/// The columns of the table.
+pub const HEADERS: [&str; 6] = [
     "quantity",
     "ours",
     "paper exp.",
@@ -19,7 +20,8 @@ fn value_with_unit(text: String, unit: &str) -> String {
     }
 }
 
-fn cells(r: &BandResult) -> [String; 6] {
+/// One band's row as shown: quantity, ours, paper exp., paper sim., band, result.
+pub fn cells(r: &BandResult) -> [String; 6] {
     let b = r.band;
     [
         b.label.to_string(),

@@ -15,7 +15,7 @@ pub use bands::{Band, BandResult, Check, Quantity, Reference, SweepPeak, evaluat
 pub use paper::BANDS;
 pub use runs::{Job, Progress, Run, Status, StudyOptions, run_all, with_param};
 pub use scenario::{paper_scenario, run_bands};
-pub use sweep::{SweepReport, sweep, table_quantities};
+pub use sweep::{SweepReport, sweep, sweep_jobs, table_quantities};
 pub use validation::{POSTERIOR_RATIO_KEY, SweepPoint, ValidationReport, sweep_label, validation};
 
 /// Why a study could not run.

@@ -4,7 +4,7 @@ use serde::Serialize;
 use super::StudyError;
 use super::bands::Quantity;
 use super::paper::BANDS;
-use super::runs::{Run, StudyOptions, run_all, with_param};
+use super::runs::{Job, Run, StudyOptions, run_all, with_param};
 use crate::model::LoadedModel;
 use crate::sim::Summary;
 
@@ -58,12 +58,25 @@ pub fn sweep(
     values: &[f64],
     opts: &StudyOptions,
 ) -> Result<SweepReport, StudyError> {
+    Ok(SweepReport {
+        param: param.to_string(),
+        runs: run_all(sweep_jobs(model, param, values)?, opts)?,
+    })
+}
+
+/// The runs of a sweep, each model checked: an error names the study, file, key and value
+/// (so that a caller who runs them elsewhere fails as early and in the same words).
+pub fn sweep_jobs(
+    model: &LoadedModel,
+    param: &str,
+    values: &[f64],
+) -> Result<Vec<Job>, StudyError> {
     if values.is_empty() {
         return Err(StudyError::NoValues {
             param: param.to_string(),
         });
     }
-    let jobs = values
+    values
         .iter()
         .map(|&v| {
             Ok((
@@ -72,9 +85,5 @@ pub fn sweep(
                 with_param(model, param, v, "sweep")?,
             ))
         })
-        .collect::<Result<Vec<_>, StudyError>>()?;
-    Ok(SweepReport {
-        param: param.to_string(),
-        runs: run_all(jobs, opts)?,
-    })
+        .collect()
 }
