@@ -116,3 +116,67 @@ fn acl_deficient_drawer_from_the_intact_rest_adds_the_rest_shift_and_is_bounded(
         "ACL-cut {cut_intact} mm, intact {intact} mm"
     );
 }
+
+fn repo_file(path: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+}
+
+/// The calibrated knee (models/shin2007_calibrated.toml, the fit of docs/calibration.md)
+/// against the published laxity targets it was fitted to: each named target lies in its
+/// published ±1 SD band (KSSTA 2020 drawers at 20-90°, Heesterbeek 2008 varus-valgus, the
+/// in vivo internal rotation at 60°, the coupled rotation of passive flexion at 40° and 90°).
+/// The tibia turns internally at every step of passive flexion from 10° to 90° (Wilson et
+/// al. 2000: every one of 15 specimens), and the largest bundle force of the passive path
+/// is far below the uncalibrated knee's, whose cruciates fight (ACLa 337 N at 90°).
+#[test]
+fn the_calibrated_knee_meets_its_laxity_targets_and_rotates_internally_in_flexion() {
+    let lm = LoadedModel::from_file(&repo_file("models/shin2007_calibrated.toml")).unwrap();
+    let all = targets::load(&repo_file("data/calibration/laxity_targets.toml")).unwrap();
+    let e = evaluate(&lm, &all, &EvalOptions::default());
+    assert!(e.failures.is_empty(), "{:?}", e.failures);
+    let value = |id: &str| {
+        let i = all.iter().position(|t| t.id == id).unwrap();
+        (&all[i], e.values[i])
+    };
+    for id in [
+        "drawer_ant_20_intact",
+        "drawer_ant_30_intact",
+        "drawer_ant_60_intact",
+        "drawer_ant_90_intact",
+        "ie_int_4nm_60_intact",
+        "vv_valgus_15nm_0_intact",
+        "vv_varus_15nm_0_intact",
+        "vv_valgus_15nm_70_intact",
+        "vv_varus_15nm_70_intact",
+        "pf_ir_90_tea_cadaver",
+        "pf_ir_90_gca_cadaver",
+        "pf_ir_40_invivo",
+    ] {
+        let (t, v) = value(id);
+        assert!(t.holds(v), "{id}: {v} outside [{}, {}]", t.low, t.high);
+    }
+    let path = passive_flexion(&lm);
+    let s = &path.branches[0].samples;
+    for x in s.iter().filter(|x| x.load >= 10.0 && x.load <= 90.0) {
+        let turned = x.kinematics.internal_rotation_deg - s[0].kinematics.internal_rotation_deg;
+        assert!(
+            turned > 0.0,
+            "external rotation {turned} deg at {} deg",
+            x.load
+        );
+    }
+    let peak = |s: &[Sample]| {
+        s.iter()
+            .filter(|x| x.load <= 90.0)
+            .map(peak_bundle_force)
+            .fold(0.0, f64::max)
+    };
+    let default = passive_flexion(&LoadedModel::default_shin2007());
+    let (ours, theirs) = (peak(s), peak(&default.branches[0].samples));
+    assert!(
+        ours < 0.6 * theirs,
+        "peak bundle force {ours} N vs default {theirs} N"
+    );
+}
