@@ -104,9 +104,8 @@ pub struct PassiveFlexionArgs {
     /// Flexion steps over the range.
     #[arg(long, default_value_t = 90)]
     flexion_steps: usize,
-    /// Include the patella, tendon and quadriceps (20 N). Off by default: with the straight
-    /// quadriceps cable the patellar tendon goes slack near 75° and the patella has no
-    /// equilibrium beyond (README, virtual knee tests).
+    /// Include the patella, tendon and quadriceps (20 N; the cable wraps the distal-femur
+    /// cylinder, so the path completes to 120°). Off by default: the tibia alone is solved.
     #[arg(long)]
     with_patella: bool,
     #[command(flatten)]

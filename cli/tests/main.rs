@@ -6,6 +6,7 @@ mod builder;
 #[path = "../../crates/fmi2/tests/fmus/csv_table.rs"]
 mod csv_table;
 
+mod calibrate_cli;
 mod cli_landing;
 mod cli_montecarlo;
 mod cli_papercuts;
