@@ -11,7 +11,7 @@ use clap::Args;
 
 use super::CliResult;
 use kneesim::model::{DEFAULT_MODEL_TOML, LoadedModel};
-use kneesim::output::{sweep_table, text_table, write_run, write_sweep, write_validation};
+use kneesim::output::{sweep_table, text_table, write_simulation, write_sweep, write_validation};
 use kneesim::study::{self, Run, Status, StudyOptions};
 use model_args::Overrides;
 
@@ -207,17 +207,12 @@ pub fn simulate(a: SimulateArgs) -> CliResult {
     };
     let lm = ov.apply(base)?;
     let paper = study::paper_scenario(&lm);
-    let label = format!("r = {}", lm.model.loads.posterior_ratio);
     let (opts, bar) = options(1, 1)?;
     let runs = study::run_all(vec![("simulate".into(), 0.0, lm)], &opts)?;
     bar.finish();
     refuse_errors(&runs)?;
     let run = &runs[0];
-    let bands = match (&paper, run.summary()) {
-        (Ok(()), Some(s)) => study::run_bands(s),
-        _ => Vec::new(),
-    };
-    write_run(&a.out, run, &label, paper.is_ok(), &bands)?;
+    let bands = write_simulation(&a.out, run)?;
     match &paper {
         Ok(()) => {
             outln!(

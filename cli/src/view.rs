@@ -11,13 +11,18 @@ pub struct ViewArgs {
     /// A run folder of `kneesim simulate`, `validate` (its `validation/`, `posterior_r*/`) or
     /// `sweep` (one per value): it holds model.toml, timeseries.csv and poses.csv.
     pub run_dir: PathBuf,
-    /// Directory of the Lenhart 2015 meshes (lenhart2015-R-*.stl).
-    #[arg(long, value_name = "DIR", default_value_os_t = default_mesh_dir())]
-    pub meshes: PathBuf,
+    /// Directory of the Lenhart 2015 meshes (lenhart2015-R-*.stl) [default: lenhart2015/ in
+    /// $KNEESIM_DATA_DIR, else in data/ or share/kneesim/data/ beside this program or above it]
+    #[arg(long, value_name = "DIR")]
+    pub meshes: Option<PathBuf>,
 }
 
 pub fn run(a: ViewArgs) -> CliResult {
-    let meshes = Meshes::load(&a.meshes)?;
+    let dir = match a.meshes {
+        Some(d) => d,
+        None => default_mesh_dir()?,
+    };
+    let meshes = Meshes::load(&dir)?;
     let view = write_view_of(&a.run_dir, &meshes)?;
     outln!("wrote {}", view.display())?;
     Ok(())

@@ -12,7 +12,7 @@ use std::process::{Command, Output};
 const LIBS: [&str; 2] = ["libkneelanding_fmu.so", "libhillmuscle_fmu.so"];
 
 /// `bin/kneesim` and, when `with_libs`, the FMU libraries beside it, in a fresh directory.
-fn install(with_libs: bool) -> (tempfile::TempDir, PathBuf) {
+pub(crate) fn install(with_libs: bool) -> (tempfile::TempDir, PathBuf) {
     let root = tempfile::Builder::new()
         .prefix("installed kneesim ")
         .tempdir()

@@ -1,5 +1,6 @@
 """One drop-landing run."""
 import json
+import os
 
 import pandas as pd
 
@@ -29,13 +30,16 @@ def simulate(
     valgus_moment=None,
     internal_moment=None,
     t_end=None,
+    out=None,
 ):
     """One landing run of `model` (None: the built-in model; a path; or a model dict).
 
     `set={key: value}` sets any numeric model key (as `kneesim simulate --set`); the named
     options set `loads.posterior_ratio`, `loads.valgus_moment_nm` (N m),
     `loads.internal_moment_nm` (N m) and `solver.t_end_s` (s, including the 10 ms before
-    impact). Returns `(df, summary)`: one row per output sample, the columns `time` and
+    impact). With `out` (a folder), also writes the run's folder as `kneesim simulate --out`:
+    timeseries.csv, summary.json, solver.json, model.toml, poses.csv, the OpenSim files, the
+    figures and the 3D view view.html (docs/outputs.md). Returns `(df, summary)`: one row per output sample, the columns `time` and
     `time_since_impact` (s) and every output channel in SI (`df.attrs["units"]`,
     `df.attrs["descriptions"]`); and the summary.json values as a dict (times in ms from
     impact start).
@@ -47,7 +51,9 @@ def simulate(
         internal_moment=internal_moment,
         t_end=t_end,
     )
-    time, columns, impact_start, summary = _native.simulate(spec(model, ov))
+    time, columns, impact_start, summary = _native.simulate(
+        spec(model, ov), None if out is None else os.fspath(out)
+    )
     table = _native.channel_table()
     data = {"time": time, "time_since_impact": [t - impact_start for t in time]}
     data.update({name: col for (name, _, _), col in zip(table, columns)})

@@ -11,8 +11,12 @@ mod vkt;
 use pyo3::prelude::*;
 
 use errors::{Failure, detached};
+use std::path::Path;
+
 use kneesim::model::DEFAULT_MODEL_TOML;
+use kneesim::output::write_simulation;
 use kneesim::sim::{channels, run_landing};
+use kneesim::study::Run;
 use spec::ModelSpec;
 
 /// The loaded model of `spec` (with `sets`) as JSON, with its source name and the directory
@@ -47,24 +51,40 @@ fn channel_table() -> Vec<(&'static str, &'static str, &'static str)> {
 /// and the summary as JSON.
 type Simulated = (Vec<f64>, Vec<Vec<f64>>, f64, String);
 
-/// One landing run; a solver failure raises `SimulationError` naming where it stopped.
+/// One landing run; with `out`, its folder as `kneesim simulate --out` writes it (the results
+/// up to a solver failure included). A solver failure raises `SimulationError` naming where
+/// it stopped.
 #[pyfunction]
-fn simulate(py: Python<'_>, spec: ModelSpec) -> PyResult<Simulated> {
+#[pyo3(signature = (spec, out=None))]
+fn simulate(py: Python<'_>, spec: ModelSpec, out: Option<String>) -> PyResult<Simulated> {
     detached(py, move || {
         let lm = spec.load()?;
         let r = run_landing(&lm)?;
-        if let Some(f) = &r.failure {
-            return Err(Failure::Simulation(format!(
-                "{}: solver failed: {f}",
-                lm.source
-            )));
-        }
         let columns = (0..channels().len())
             .map(|j| r.values.iter().map(|row| row[j]).collect())
             .collect();
         let summary = serde_json::to_string(&r.summary)
             .map_err(|e| Failure::Simulation(format!("summary: {e}")))?;
-        Ok((r.time, columns, lm.model.loads.impact.start_s, summary))
+        let (time, start, failure) = (
+            r.time.clone(),
+            lm.model.loads.impact.start_s,
+            r.failure.clone(),
+        );
+        let source = lm.source.clone();
+        if let Some(dir) = &out {
+            let run = Run {
+                label: "simulate".into(),
+                value: 0.0,
+                model: lm,
+                result: Ok(r),
+            };
+            write_simulation(Path::new(dir), &run)
+                .map_err(|e| Failure::Simulation(e.to_string()))?;
+        }
+        match failure {
+            Some(f) => Err(Failure::Simulation(format!("{source}: solver failed: {f}"))),
+            None => Ok((time, columns, start, summary)),
+        }
     })
 }
 

@@ -27,7 +27,7 @@ fn view_of_a_short_landing_matches_the_physics() {
     lm.set_param("solver.t_end_s", 0.03).unwrap();
     let r = run_landing(&lm).unwrap();
     assert!(r.failure.is_none());
-    let meshes = Meshes::load(&default_mesh_dir()).unwrap();
+    let meshes = Meshes::load(&default_mesh_dir().unwrap()).unwrap();
     let scene = view_scene(&lm, &(&r).into(), &meshes, "test");
     scene.validate().unwrap();
     assert_eq!(scene.time.len(), r.time.len());
@@ -49,9 +49,13 @@ fn view_of_a_short_landing_matches_the_physics() {
     // Full-resolution cartilage meshes, scaled like the model.
     let s = lm.model.geometry.scale;
     let read = |name: &str| {
-        TriMesh::read_stl(&default_mesh_dir().join(format!("lenhart2015-R-{name}.stl")))
-            .unwrap()
-            .scaled(s)
+        TriMesh::read_stl(
+            &default_mesh_dir()
+                .unwrap()
+                .join(format!("lenhart2015-R-{name}.stl")),
+        )
+        .unwrap()
+        .scaled(s)
     };
     let tibia_cart = read("tibia-cartilage");
     let patella_cart = read("patella-cartilage");

@@ -5,6 +5,7 @@
 //!
 //! Everything here reads results ([`crate::sim::RunResult`], its channel table, the
 //! [`crate::study`] reports); nothing here runs a simulation.
+mod data_dir;
 mod figures;
 mod montecarlo;
 mod opensim;
@@ -18,18 +19,22 @@ mod table;
 mod timeseries;
 mod view;
 
+pub use data_dir::{
+    DATA_DIR_VAR, DataDirNotFound, candidates as data_dir_candidates, default_mesh_dir,
+    find_data_dir,
+};
 pub use figures::{FigureRun, SweepFigures, write_run_figures, write_sweep_figures};
 pub use montecarlo::{write_montecarlo_figure, write_samples_csv};
 pub use opensim::{COORDINATES as OPENSIM_COORDINATES, write_opensim};
 pub use plot::{Figure, HLine, Line, Marker, MarkerShape, Region, render, render_row};
 pub use pressure_map::write_pressure_maps;
-pub use run_files::{write_run, write_sweep, write_validation};
+pub use run_files::{write_run, write_simulation, write_sweep, write_validation};
 pub use run_record::{RunRecord, write_model_record, write_poses, write_view_of};
 pub use summary_json::{TimeZero, read_summary, write_json, write_summary};
 pub use sweep_table::{SweepTable, sweep_table};
 pub use table::{HEADERS as TABLE_HEADERS, cells as table_cells, markdown_table, text_table};
 pub use timeseries::{columns as timeseries_columns, write_timeseries};
-pub use view::{Meshes, Motion, ViewError, default_mesh_dir, scene as view_scene, write_view};
+pub use view::{Meshes, Motion, ViewError, scene as view_scene, write_view};
 
 /// Why an output file could not be written.
 #[derive(Debug, thiserror::Error)]

@@ -58,8 +58,8 @@ fn figure_run<'a>(label: &'a str, run: &Run, r: &'a RunResult) -> FigureRun<'a> 
 /// `kinematics.mot` and `forces.sto`, Fig. 4–7, the 3D view `view.html` and, with mesh
 /// contact, the pressure maps of `run` into `dir`; `label` goes into the titles; with `paper`
 /// the paper's values and the bands are drawn in. A run that did not run writes nothing.
-/// Without the repository's meshes (data/lenhart2015) the view is left out with a warning on
-/// stderr.
+/// Without the meshes (data/lenhart2015, found at run time: `output::find_data_dir`) the view
+/// is left out with a warning on stderr that says where they were looked for.
 pub fn write_run(
     dir: &Path,
     run: &Run,
@@ -88,7 +88,7 @@ pub fn write_run(
     files.extend(write_opensim(dir, r, run.model.model.loads.impact.start_s)?);
     let fr = figure_run(label, run, r);
     files.extend(write_run_figures(dir, &fr, &format!(" ({label})"), paper)?);
-    match Meshes::repository() {
+    match Meshes::installed() {
         Ok(meshes) => {
             let view = dir.join("view.html");
             let title = format!("{} ({label})", run.model.source);
@@ -104,6 +104,20 @@ pub fn write_run(
     }
     files.extend(write_pressure_maps(dir, &run.model, r)?);
     Ok(files)
+}
+
+/// The folder of `kneesim simulate`: [`write_run`] labelled by the posterior ratio, with the
+/// paper's values and its run bands drawn in when the model is the paper's validation
+/// scenario ([`crate::study::paper_scenario`]). Returns those bands (none otherwise).
+pub fn write_simulation(dir: &Path, run: &Run) -> Result<Vec<BandResult>, OutputError> {
+    let paper = crate::study::paper_scenario(&run.model).is_ok();
+    let bands = match (paper, run.summary()) {
+        (true, Some(s)) => crate::study::run_bands(s),
+        _ => Vec::new(),
+    };
+    let label = format!("r = {}", run.model.model.loads.posterior_ratio);
+    write_run(dir, run, &label, paper, &bands)?;
+    Ok(bands)
 }
 
 fn all_ok(written: Vec<Result<Vec<PathBuf>, OutputError>>) -> Result<Vec<PathBuf>, OutputError> {

@@ -6,27 +6,18 @@
 //! The meshes are in the Lenhart body frames (femur_distal_r, tibia_proximal_r, patella_r;
 //! metres). The model's body frames are those frames scaled by `geometry.scale` (its
 //! attachments are Lenhart millimetres × scale), so each mesh is scaled by the same factor.
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::OnceLock;
 
 use viewer::{ArrowTrack, Body, Curve, LineTrack, Pose, Rgb, Scene, StrainScale, TriMesh};
 
+use super::data_dir::default_mesh_dir;
 use crate::model::LoadedModel;
 use crate::physics::KneeModel;
 use crate::physics::knee::BodyId;
 use crate::sim::{BodyPose, BodyPoses, CONTACT_NAMES, RunResult, channel_index, channels};
 
 pub use viewer::ViewError;
-
-/// The repository's copy of the Lenhart 2015 meshes (data/lenhart2015, Apache-2.0): the first
-/// `data/lenhart2015` above this crate's source directory.
-pub fn default_mesh_dir() -> PathBuf {
-    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.ancestors()
-        .map(|d| d.join("data/lenhart2015"))
-        .find(|d| d.is_dir())
-        .unwrap_or_else(|| here.join("data/lenhart2015"))
-}
 
 const BONE: Rgb = [227, 218, 201];
 const CARTILAGE: Rgb = [150, 182, 214];
@@ -71,16 +62,19 @@ impl Meshes {
         Ok(Meshes { parts })
     }
 
-    /// The meshes of the repository, read once per process.
-    pub fn repository() -> Result<&'static Meshes, ViewError> {
-        static CACHE: OnceLock<Result<Meshes, String>> = OnceLock::new();
-        CACHE
-            .get_or_init(|| Meshes::load(&default_mesh_dir()).map_err(|e| e.to_string()))
-            .as_ref()
-            .map_err(|message| ViewError::Scene {
-                what: "meshes".into(),
-                message: message.clone(),
-            })
+    /// The meshes of the data folder found at run time ([`default_mesh_dir`]), read once per
+    /// process (a failure is not kept: a later call looks again).
+    pub fn installed() -> Result<&'static Meshes, ViewError> {
+        static CACHE: OnceLock<Meshes> = OnceLock::new();
+        if let Some(m) = CACHE.get() {
+            return Ok(m);
+        }
+        let dir = default_mesh_dir().map_err(|e| ViewError::Scene {
+            what: "meshes".into(),
+            message: e.to_string(),
+        })?;
+        let meshes = Meshes::load(&dir)?;
+        Ok(CACHE.get_or_init(|| meshes))
     }
 }
 
