@@ -106,21 +106,21 @@ pub fn run(a: CalibrateArgs) -> CliResult {
     }
     let trows = report::target_rows(&targets, &cal.before, &cal.after.values);
     let prows = report::param_rows(&params, &cal.values);
-    print!("{}", report::text_table(report::TARGET_HEAD, &trows));
-    println!();
-    print!("{}", report::text_table(report::PARAM_HEAD, &prows));
+    out!("{}", report::text_table(report::TARGET_HEAD, &trows))?;
+    outln!()?;
+    out!("{}", report::text_table(report::PARAM_HEAD, &prows))?;
     let held = targets
         .iter()
         .zip(&cal.after.values)
         .filter(|(t, v)| t.holds(**v))
         .count();
-    println!(
+    outln!(
         "{held} of {} targets in their published band; cost {:.4} → {:.4} in {} evaluations",
         targets.len(),
         cal.fit.start_cost,
         cal.fit.cost,
         cal.fit.evaluations
-    );
+    )?;
     std::fs::create_dir_all(&a.out)?;
     let targets_name = a
         .targets

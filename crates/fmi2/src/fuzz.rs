@@ -36,3 +36,42 @@ pub fn model_description(data: &[u8]) -> bool {
     let _ = crate::info::describe(&md);
     true
 }
+
+/// What [`replay_corpus`] found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Replay {
+    pub files: usize,
+    pub valid: usize,
+    pub rejected: usize,
+}
+
+/// Feeds every file of a corpus directory to `entry` (a fuzz entry point returning whether
+/// it accepted the input), in name order. A file named `valid_*` must be accepted and one
+/// named `reject_*` rejected (panics naming the file otherwise); any other name only has to
+/// pass without a panic. The corpus replay tests of every fuzz target use it.
+pub fn replay_corpus(dir: &std::path::Path, entry: fn(&[u8]) -> bool) -> Replay {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    files.sort();
+    let mut r = Replay {
+        files: files.len(),
+        valid: 0,
+        rejected: 0,
+    };
+    for f in &files {
+        let name = f.file_name().unwrap_or_default().to_string_lossy();
+        let data = std::fs::read(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let accepted = entry(&data);
+        if name.starts_with("valid_") {
+            assert!(accepted, "{}: must be accepted", f.display());
+            r.valid += 1;
+        } else if name.starts_with("reject_") {
+            assert!(!accepted, "{}: must be rejected", f.display());
+            r.rejected += 1;
+        }
+    }
+    r
+}

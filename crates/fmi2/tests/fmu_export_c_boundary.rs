@@ -78,7 +78,7 @@ impl Fmi2Model for Decay {
         v.set_real(X, self.x);
     }
 
-    fn snapshot(&mut self) -> f64 {
+    fn snapshot(&self) -> f64 {
         self.x
     }
 
@@ -143,7 +143,8 @@ fn discard_then_status_queries_then_state_restore_recovers() {
             c::get_real_status::<Decay>(comp, FMI2_LAST_SUCCESSFUL_TIME, &mut last),
             0
         );
-        assert_eq!((term, last), (1, 0.5));
+        // A discard is not a termination: the master may set a state and retry.
+        assert_eq!((term, last), (0, 0.5));
         assert_eq!(
             get_x(comp),
             x_saved,

@@ -26,6 +26,7 @@
 pub use sundials_sys as sys;
 
 mod callbacks;
+mod diagnostics;
 mod error;
 mod faer_linsol;
 mod flags;
@@ -37,6 +38,7 @@ mod solver_run;
 mod stats;
 pub mod test_models;
 
+pub use diagnostics::WeightedError;
 pub use error::{Callback, IdaError};
 pub use flags::{IdaFlag, LsFlag};
 pub use options::{CalcIcMode, IdaOptions, LinearSolver, Tolerance};

@@ -9,6 +9,7 @@
 //! crate.
 pub mod calibrate;
 pub mod from_osim;
+pub mod fuzz;
 pub mod model;
 pub mod output;
 pub mod physics;

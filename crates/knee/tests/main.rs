@@ -8,6 +8,7 @@ mod landing_accuracy;
 mod landing_physics;
 mod landing_scenarios;
 mod model_file;
+mod model_limits;
 mod montecarlo;
 mod output_bands;
 mod session_stepping;

@@ -1,11 +1,11 @@
 //! Model-file rejection: every bad input names the file and the key, and nothing panics.
 use kneesim::model::{DEFAULT_MODEL_TOML, LoadedModel, Profile};
 
-fn load(text: &str) -> Result<LoadedModel, String> {
+pub(crate) fn load(text: &str) -> Result<LoadedModel, String> {
     LoadedModel::from_toml_str(text, "bad.toml", None).map_err(|e| e.to_string())
 }
 
-fn expect_err(text: &str, needles: &[&str]) {
+pub(crate) fn expect_err(text: &str, needles: &[&str]) {
     let e = load(text).expect_err("must be rejected");
     for n in needles {
         assert!(e.contains(n), "message `{e}` lacks `{n}`");

@@ -26,6 +26,14 @@ pub enum KneeFmuError {
     /// Setting the tolerance, the inputs or a saved state, or a step of the session failed.
     #[error(transparent)]
     Session(#[from] SimError),
+    /// A step failed and the session could not return to the step's start.
+    #[error("{step}; returning to the step's start t = {t} s failed: {source}")]
+    Rollback {
+        t: f64,
+        step: Box<SimError>,
+        #[source]
+        source: Box<SimError>,
+    },
     #[error(
         "startTime {0} is not supported: the knee starts at t = 0 in its pre-impact equilibrium"
     )]

@@ -16,12 +16,19 @@
 //!   validation run.
 //! - The fmi2SetupExperiment tolerance becomes IDA's relative tolerance (else `solver.rtol`);
 //!   the start time must be 0 (the pre-impact equilibrium).
-//! - An IDA failure returns fmi2Discard (the message names the time and the flag).
+//! - Inputs set before fmi2ExitInitializationMode load the pre-impact equilibrium.
+//! - An IDA failure returns fmi2Discard (the message names the time, the flag, the unknown
+//!   with the largest error and the model file); the session goes back to the step's start.
+//! - fmi2GetFMUstate only reads the session (a run that saves states is bit-identical to
+//!   one that does not); fmi2SetFMUstate restarts IDA from the state.
 use crate::knee_error::KneeFmuError;
 use crate::knee_variables::{Apply, BUILTIN_PROFILE, KneeVrs, cached, inputs_from, slopes_from};
 use fmi2::export::{Experiment, Fmi2Model, InstanceContext, Log, ModelInfo, StepError, Values};
 use kneesim::model::{DEFAULT_MODEL_TOML, LoadedModel};
-use kneesim::sim::{Inputs, ProfileLoads, Session, SessionState};
+use kneesim::physics::Loads;
+use kneesim::sim::{
+    Inputs, LoadSource, ProfileLoads, Session, SessionState, SimError, check_session_state,
+};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -55,10 +62,15 @@ cross-check input file (time, <code>input.impact_force</code>), e.g.
 <code>input.cable.quadriceps.force</code> (added to the cable tension) and give it
 <code>muscle.quadriceps.length</code> and <code>muscle.quadriceps.velocity</code>.</p>
 <p><b>FMU state</b>: the state is plain data (time, y, y&prime;, loads, tolerance and the
-variable values) and restores in another process. IDA's step-size history is not part of it, so
-<code>fmi2GetFMUstate</code> restarts IDA at that point, exactly as <code>fmi2SetFMUstate</code>
-does: a run continued after saving a state and a run restored from it are identical (a run that
-saves states differs from one that does not within the integration tolerance).</p>
+variable values) and restores in another process; fmi2DeSerializeFMUstate checks every field.
+<code>fmi2GetFMUstate</code> changes nothing: a run that saves states is bit-identical to one that
+does not. IDA's step-size history is not part of the state, so <code>fmi2SetFMUstate</code>
+restarts IDA there: every restore of one state continues identically (in this process or
+another), and within the integration tolerance of the run that saved it.</p>
+<p><b>Initial inputs</b>: inputs set before <code>fmi2ExitInitializationMode</code> load the
+pre-impact equilibrium (a muscle force at t = 0 is held by the solved quadriceps pretension and
+does not move the knee). A discarded step (fmi2Discard, the solver failed) leaves the FMU at the
+start of that step.</p>
 <p><b>The model</b> is <code>resources/model.toml</code> (kneesim's model file, editable). A
 parameter below overrides it only when set to a value different from its start value. The
 tolerance of fmi2SetupExperiment is IDA's relative tolerance; the start time must be 0, when the
@@ -153,10 +165,28 @@ impl KneeLandingFmu {
         let rtol = tolerance.unwrap_or(lm.model.solver.rtol);
         // With the built-in profile the session starts by playing it continuously, exactly
         // as the native run does (no restart of IDA at each step).
-        let s = if builtin {
+        // Inputs set before fmi2ExitInitializationMode load the pre-impact equilibrium (a
+        // coupled muscle's force at t = 0 does not move the knee before the impact).
+        let (inputs, slopes) = (inputs_from(values, vrs()), slopes_from(values, vrs()));
+        let quiet = inputs == Inputs::default() && slopes == Inputs::default();
+        let profile = ProfileLoads::from_model(&lm);
+        let s = if builtin && quiet {
             Session::with_profile(&lm)
         } else {
-            Session::new(&lm)
+            let at0 = if builtin {
+                profile.at(0.0)
+            } else {
+                Loads::default()
+            };
+            let value = add(inputs, at0, 1.0);
+            Session::with_loads(
+                &lm,
+                LoadSource::Held {
+                    value,
+                    slope: slopes,
+                    t0: 0.0,
+                },
+            )
         };
         let mut s = s.map_err(|source| KneeFmuError::Build {
             model: lm.source.clone(),
@@ -164,9 +194,9 @@ impl KneeLandingFmu {
         })?;
         s.set_rtol(rtol)?;
         log.info("logEvents", format!("KneeLanding: model {}, IDA rtol {rtol}, {BUILTIN_PROFILE} = {builtin}; pre-impact equilibrium solved", lm.source));
-        self.profile = builtin.then(|| ProfileLoads::from_model(&lm));
+        self.profile = builtin.then_some(profile);
         self.session = Some(s);
-        self.playing_profile = builtin;
+        self.playing_profile = builtin && quiet;
         self.built_with = param_values(values);
         Ok(())
     }
@@ -251,12 +281,22 @@ impl Fmi2Model for KneeLandingFmu {
         if self.playing_profile && (inputs != Inputs::default() || slopes != Inputs::default()) {
             self.playing_profile = false;
         }
+        // A discarded step leaves the session where the step started.
+        let start = s.snapshot();
+        let discard = |s: &mut Session, e: SimError| match s.restore(&start) {
+            Ok(()) => StepError::Discard(KneeFmuError::Session(e)),
+            Err(back) => StepError::Error(KneeFmuError::Rollback {
+                t,
+                step: Box::new(e),
+                source: Box::new(back),
+            }),
+        };
         let set = match &self.profile {
             None => s.set_input_ramp(inputs, slopes),
             Some(p) if self.playing_profile => {
                 return s
                     .advance_with_breakpoints(t_end, &p.breakpoints())
-                    .map_err(|e| StepError::Discard(e.into()));
+                    .map_err(|e| discard(s, e));
             }
             Some(p) => {
                 let (l0, l1) = (p.at(t), p.at(t_end));
@@ -267,7 +307,7 @@ impl Fmi2Model for KneeLandingFmu {
             }
         };
         set.map_err(|e| StepError::Error(e.into()))?;
-        s.advance(t_end).map_err(|e| StepError::Discard(e.into()))
+        s.advance(t_end).map_err(|e| discard(s, e))
     }
 
     fn write_outputs(&self, values: &mut Values) {
@@ -297,29 +337,39 @@ impl Fmi2Model for KneeLandingFmu {
         }
     }
 
-    fn snapshot(&mut self) -> KneeLandingState {
-        let session = self.session.as_mut().map(|s| {
-            let ss = s.snapshot();
-            // Restart IDA from the snapshot, as a restore would: the continuation of this run
-            // and of any instance restored from `ss` are then the same computation.
-            s.restore(&ss).expect("a session restores its own snapshot");
-            ss
-        });
+    fn snapshot(&self) -> KneeLandingState {
+        // Reads the session only: the run goes on exactly as without the snapshot.
         KneeLandingState {
-            session,
+            session: self.session.as_ref().map(Session::snapshot),
             playing_profile: self.playing_profile,
         }
+    }
+
+    fn check_state(state: &KneeLandingState, _values: &Values) -> Result<(), KneeFmuError> {
+        Ok(state.session.as_ref().map_or(Ok(()), check_session_state)?)
     }
 
     fn restore(&mut self, values: &Values, state: &KneeLandingState) -> Result<(), KneeFmuError> {
         match &state.session {
             None => self.session = None,
             Some(ss) => {
-                if self.session.is_none() || self.built_with != param_values(values) {
-                    self.build(values, Some(ss.rtol), &mut Log::default())?;
+                let same = self.built_with == param_values(values);
+                match self.session.as_mut() {
+                    // Same model and equilibrium: only IDA restarts.
+                    Some(s) if same && s.prepared().loads == ss.rest_loads => s.restore(ss)?,
+                    _ => {
+                        let mut log = Log::default();
+                        let (lm, builtin) = self.model_from(values, &mut log)?;
+                        let s =
+                            Session::from_state(&lm, ss).map_err(|source| KneeFmuError::Build {
+                                model: lm.source.clone(),
+                                source,
+                            })?;
+                        self.profile = builtin.then(|| ProfileLoads::from_model(&lm));
+                        self.session = Some(s);
+                        self.built_with = param_values(values);
+                    }
                 }
-                let s = self.session.as_mut().expect("built above");
-                s.restore(ss)?;
                 self.playing_profile = state.playing_profile;
             }
         }

@@ -2,6 +2,7 @@
 //! layer. `knee_variables` is the variable table, `knee_fmu` the model (`knee_error` its
 //! errors), `knee_native` the same runs without the FMI layer (for tests). Package it with
 //! `kneesim fmu export`.
+pub mod fuzz;
 pub mod knee_error;
 pub mod knee_fmu;
 pub mod knee_native;

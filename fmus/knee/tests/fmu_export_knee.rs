@@ -139,26 +139,56 @@ fn state_at_20ms_set_back_after_60ms_repeats_the_run() {
     let first = run(&mut i, 40);
     assert_eq!(i.set_fmu_state(&s20), Status::Ok);
     let again = run(&mut i, 40);
+    // The restore restarts IDA at 20 ms (its step history is not in the state).
     let d = first
         .iter()
         .zip(&again)
         .map(|(a, b)| max_rel_diff(a, b))
         .fold(0.0, f64::max);
     eprintln!("state restore: max relative difference over all outputs {d:e}");
-    assert!(d <= 1e-10, "{d}");
+    // (Here the inputs change at every step, so IDA restarts at every step anyway and the
+    // two agree exactly; in general they agree within the integration tolerance.)
+    assert!(d <= 1e-4, "{d}");
 
+    // Every restore of the state is the same computation, here and in another instance.
     let bytes = i.serialize_fmu_state(&s20).unwrap();
     let (mut j, _) = instance(false, None);
     let s = j.deserialize_fmu_state(&bytes).unwrap();
     assert_eq!(j.set_fmu_state(&s), Status::Ok);
     assert_eq!(j.phase(), Phase::StepComplete);
-    let fresh = run(&mut j, 40);
-    let d = first
-        .iter()
-        .zip(&fresh)
-        .map(|(a, b)| max_rel_diff(a, b))
-        .fold(0.0, f64::max);
-    assert!(d <= 1e-10, "serialized state in a fresh instance: {d}");
+    assert_eq!(
+        run(&mut j, 40),
+        again,
+        "serialized state in a fresh instance"
+    );
+}
+
+#[test]
+fn taking_a_state_changes_nothing() {
+    // Bit-identical outputs with fmi2GetFMUstate after every step and without, with host
+    // inputs and with the built-in profile playing.
+    let (mut plain, _) = instance(false, None);
+    init(&mut plain);
+    let without = run(&mut plain, 40);
+    let (mut saving, _) = instance(false, None);
+    init(&mut saving);
+    let mut with = Vec::new();
+    for _ in 0..40 {
+        let _ = saving.get_fmu_state();
+        with.extend(run(&mut saving, 1));
+    }
+    assert_eq!(with, without);
+    let (mut a, _) = instance(true, None);
+    init(&mut a);
+    let (mut b, _) = instance(true, None);
+    init(&mut b);
+    let mut with = Vec::new();
+    for _ in 0..40 {
+        let state = b.get_fmu_state();
+        let _ = b.serialize_fmu_state(&state).unwrap();
+        with.extend(run_free(&mut b, 1));
+    }
+    assert_eq!(with, run_free(&mut a, 40));
 }
 
 #[test]
@@ -281,7 +311,12 @@ fn state_restore_while_the_builtin_profile_plays() {
     let s20 = i.get_fmu_state();
     let first = run_free(&mut i, 40);
     assert_eq!(i.set_fmu_state(&s20), Status::Ok);
-    assert_eq!(run_free(&mut i, 40), first);
+    let again = run_free(&mut i, 40);
+    let d = max_rel_diff(&first, &again);
+    assert!(d <= 1e-4, "restarted at 20 ms vs continued: {d}");
+    assert_eq!(i.set_fmu_state(&s20), Status::Ok);
+    assert_eq!(run_free(&mut i, 40), again, "two restores of one state");
+    let first = again;
     let bytes = i.serialize_fmu_state(&s20).unwrap();
     let (mut j, _) = instance(false, None);
     let s = j.deserialize_fmu_state(&bytes).unwrap();
@@ -379,4 +414,143 @@ fn input_derivatives_of_order_two_or_of_a_parameter_are_errors() {
         i.set_real_input_derivatives(&[vr("input.impact_force")], &[1], &[f64::NAN]),
         Status::Error
     );
+}
+
+fn all_outputs(i: &mut Instance<KneeLandingFmu>) -> Vec<f64> {
+    let first = KneeLandingFmu::info().variables.outputs().next().unwrap();
+    let vrs: Vec<u32> = (first..first + Session::channels().len() as u32).collect();
+    let mut v = vec![0.0; vrs.len()];
+    assert_eq!(i.get_real(&vrs, &mut v), Status::Ok);
+    v
+}
+
+#[test]
+fn a_discarded_step_is_not_a_termination_and_keeps_the_last_good_state() {
+    let (mut i, lines) = instance(false, None);
+    init(&mut i);
+    run(&mut i, 5);
+    let (t, before) = (i.time(), all_outputs(&mut i));
+    let s = i.get_fmu_state();
+    // 1e12 N on the slide: IDA fails inside the step.
+    assert_eq!(i.set_real(&[vr("input.impact_force")], &[1e12]), Status::Ok);
+    assert_eq!(i.do_step(t, H), Status::Discard);
+    let msg = lines.lock().unwrap().last().unwrap().1.clone();
+    assert!(
+        msg.contains("the solver failed at t = ") && msg.contains("largest weighted local error"),
+        "{msg}"
+    );
+    assert!(
+        !i.terminated_status(),
+        "a discard does not ask to terminate"
+    );
+    assert_eq!(i.last_successful_time(), t);
+    assert_eq!(all_outputs(&mut i), before, "outputs of the last good step");
+    // Back to the state before the step, with a sane input: the run goes on.
+    assert_eq!(i.set_fmu_state(&s), Status::Ok);
+    assert_eq!(run(&mut i, 2).len(), 2);
+    assert_eq!(i.terminate(), Status::Ok);
+    assert!(i.terminated_status());
+}
+
+#[test]
+fn inputs_set_in_initialization_load_the_pre_impact_equilibrium() {
+    // A coupled muscle's force on the quadriceps cable from t = 0, half the tension that
+    // holds the initial flexion: the solved pretension takes up the rest, so the knee stays
+    // at its initial flexion until the impact at 10 ms.
+    let lm = LoadedModel::default_shin2007();
+    let needed = kneesim::sim::prepare(&lm)
+        .unwrap()
+        .equilibrium
+        .quadriceps_pretension;
+    assert!(needed > 10.0, "{needed}");
+    let quad = vr("input.cable.quadriceps.force");
+    // More than that tension: the cable would have to push, and initialization says so.
+    let (mut i, lines) = instance(true, None);
+    assert_eq!(i.set_real(&[quad], &[1.5 * needed]), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let log = lines.lock().unwrap();
+    assert!(
+        log.iter().any(|(_, m)| m.contains("a cable cannot push")),
+        "{log:?}"
+    );
+    drop(log);
+    let (mut i, _) = instance(true, None);
+    assert_eq!(i.set_real(&[quad], &[0.5 * needed]), Status::Ok);
+    init(&mut i);
+    let flexion = vr("knee.flexion");
+    let start = lm.model.initial.flexion_deg.to_radians();
+    let mut worst = 0.0f64;
+    for _ in 0..9 {
+        let t = i.time();
+        assert_eq!(i.do_step(t, H), Status::Ok);
+        let mut x = [0.0];
+        assert_eq!(i.get_real(&[flexion], &mut x), Status::Ok);
+        worst = worst.max((x[0] - start).abs());
+    }
+    eprintln!(
+        "flexion drift before the impact under {} N: {worst:e} rad",
+        0.5 * needed
+    );
+    assert!(worst < 1e-6, "the knee moved by {} deg", worst.to_degrees());
+}
+
+#[test]
+fn a_tampered_state_is_rejected_by_deserialization_without_a_panic() {
+    let (mut i, _) = instance(true, None);
+    init(&mut i);
+    run_free(&mut i, 12);
+    let good = i.get_fmu_state();
+    let bytes = i.serialize_fmu_state(&good).unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
+    let profile = "/model/session/loads/Profile/impact";
+    type Edit = fn(&mut serde_json::Value);
+    let cases: [(&str, &str, Edit); 8] = [
+        ("empty booleans", "boolean values", |j| {
+            j["values"]["booleans"] = serde_json::json!([])
+        }),
+        ("short reals", "real values", |j| {
+            j["values"]["reals"].as_array_mut().unwrap().pop();
+        }),
+        ("y too short", "y has 28 entries", |j| {
+            j["model"]["session"]["y"].as_array_mut().unwrap().pop();
+        }),
+        ("negative time", "time", |j| {
+            j["model"]["session"]["t"] = serde_json::json!(-1.0)
+        }),
+        ("zero tolerance", "tolerance", |j| {
+            j["model"]["session"]["rtol"] = serde_json::json!(0.0)
+        }),
+        ("reversed profile", "strictly increasing", |j| {
+            let p = j
+                .pointer_mut("/model/session/loads/Profile/impact/time_s")
+                .unwrap();
+            p.as_array_mut().unwrap().reverse();
+        }),
+        ("mismatched profile", "times but", |j| {
+            let p = j
+                .pointer_mut("/model/session/loads/Profile/impact/force_n")
+                .unwrap();
+            p.as_array_mut().unwrap().pop();
+        }),
+        ("time before start", "start time", |j| {
+            j["time"] = serde_json::json!(-5.0)
+        }),
+    ];
+    assert!(
+        json.pointer(profile).is_some(),
+        "the state holds the profile"
+    );
+    for (name, needle, edit) in cases {
+        let mut j = json.clone();
+        edit(&mut j);
+        let bad = serde_json::to_vec(&j).unwrap();
+        let (mut k, lines) = instance(false, None);
+        assert!(k.deserialize_fmu_state(&bad).is_err(), "{name} accepted");
+        let msg = lines.lock().unwrap().last().unwrap().1.clone();
+        assert!(msg.contains(needle), "{name}: `{msg}` lacks `{needle}`");
+    }
+    // the untouched bytes still restore
+    let (mut k, _) = instance(false, None);
+    let s = k.deserialize_fmu_state(&bytes).unwrap();
+    assert_eq!(k.set_fmu_state(&s), Status::Ok);
 }

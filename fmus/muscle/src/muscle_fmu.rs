@@ -402,7 +402,7 @@ impl Fmi2Model for HillMuscleFmu {
         }
     }
 
-    fn snapshot(&mut self) -> HillMuscleState {
+    fn snapshot(&self) -> HillMuscleState {
         HillMuscleState {
             initialized: self.muscle.is_some(),
             muscle: self.state,

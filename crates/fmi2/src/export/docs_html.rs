@@ -21,9 +21,11 @@ default experiment uses 1 ms).</li>
 1e-9&middot;max(1,|t|) s of the FMU's time. A step size &le; 0, a step past the stop time given to
 <code>fmi2SetupExperiment</code>, or a call in the wrong phase returns fmi2Error, logs why and
 changes nothing.</li>
-<li>A solver failure returns fmi2Discard: <code>fmi2GetBooleanStatus(fmi2Terminated)</code> then
-answers fmi2True and <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> the end of the last good
-step. <code>fmi2SetFMUstate</code> or <code>fmi2Reset</code> recover the instance.</li>
+<li>A solver failure returns fmi2Discard: the FMU stays at the end of the last good step
+(<code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code>, its outputs unchanged) and
+<code>fmi2GetBooleanStatus(fmi2Terminated)</code> answers fmi2False: a discard is not a request to
+end the simulation. <code>fmi2SetFMUstate</code> (then a shorter step) or <code>fmi2Reset</code>
+continue; <code>fmi2Terminate</code> ends it.</li>
 <li>A NaN or infinite value, or one outside a variable's min/max, given to <code>fmi2SetReal</code>
 returns fmi2Error with a log line naming the variable, and is ignored (the instance keeps its
 previous value). An impossible parameter combination is reported by

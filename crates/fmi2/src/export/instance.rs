@@ -9,8 +9,10 @@
 //!   currentCommunicationPoint + communicationStepSize. A step size ≤ 0 or not finite, or a
 //!   step that would end past a defined stop time (beyond the same tolerance), returns
 //!   fmi2Error and changes nothing. A solver failure returns fmi2Discard: the phase becomes
-//!   StepFailed, fmi2Terminated answers true and fmi2LastSuccessfulTime the end of the last
-//!   good step; fmi2SetFMUstate or fmi2Reset recover the instance.
+//!   StepFailed, the model keeps (or returns to) its state at the start of the step,
+//!   fmi2LastSuccessfulTime answers that time and fmi2Terminated false (the FMU does not
+//!   ask to end the simulation: fmi2SetFMUstate to an earlier state and a shorter step, or
+//!   fmi2Reset, continue it).
 //! - Inputs are held constant over a communication step (zero-order hold); the model decides
 //!   whether a changed value restarts its solver.
 use super::log::{LogSink, Logger};
@@ -343,10 +345,10 @@ impl<M: Fmi2Model> Instance<M> {
         Status::Ok
     }
 
-    /// fmi2GetBooleanStatus(fmi2Terminated): true once a step was discarded or after
-    /// fmi2Terminate.
+    /// fmi2GetBooleanStatus(fmi2Terminated): true only after fmi2Terminate. A discarded
+    /// step is not a termination: the master may restore a state and retry.
     pub fn terminated_status(&self) -> bool {
-        matches!(self.phase, Phase::StepFailed | Phase::Terminated)
+        self.phase == Phase::Terminated
     }
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the end of the last completed step.

@@ -98,6 +98,59 @@ impl<M: Fmi2Model> Instance<M> {
             self.logger.error(&format!("fmi2DeSerializeFMUstate: the state belongs to {} with GUID {}, not to this FMU ({})", state.model_name, state.guid, M::info().guid));
             return Err(Status::Error);
         }
+        let checked = check_fields(&state, M::info().variables.len())
+            .and_then(|()| M::check_state(&state.model, &state.values).map_err(|e| e.to_string()));
+        if let Err(e) = checked {
+            self.logger.error(&format!(
+                "fmi2DeSerializeFMUstate: the state is invalid: {e}"
+            ));
+            return Err(Status::Error);
+        }
         Ok(state)
     }
+}
+
+/// The layer's fields of a deserialized state: one value per variable of each type, the
+/// time and the experiment finite and ordered.
+fn check_fields<S>(state: &FmuState<S>, n: usize) -> Result<(), String> {
+    let v = &state.values;
+    for (what, len) in [
+        ("real", v.reals.len()),
+        ("integer", v.integers.len()),
+        ("boolean", v.booleans.len()),
+    ] {
+        if len != n {
+            return Err(format!("{len} {what} values for {n} variables"));
+        }
+    }
+    if !v.derivatives.is_empty() && v.derivatives.len() != n {
+        return Err(format!(
+            "{} input derivatives for {n} variables",
+            v.derivatives.len()
+        ));
+    }
+    if let Some(i) = v
+        .reals
+        .iter()
+        .chain(&v.derivatives)
+        .position(|x| !x.is_finite())
+    {
+        return Err(format!("real value {i} is not finite"));
+    }
+    let e = &state.experiment;
+    if !state.time.is_finite() || !e.start_time.is_finite() || state.time < e.start_time {
+        return Err(format!(
+            "time {} is not a finite time at or after the start time {}",
+            state.time, e.start_time
+        ));
+    }
+    if e.stop_time
+        .is_some_and(|s| !(s.is_finite() && s >= state.time))
+    {
+        return Err("the stop time lies before the state's time".to_string());
+    }
+    if e.tolerance.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
+        return Err("the tolerance is not a positive number".to_string());
+    }
+    Ok(())
 }

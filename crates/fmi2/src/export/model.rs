@@ -221,11 +221,18 @@ pub trait Fmi2Model: Send + Sized + 'static {
     /// Called by fmi2Terminate (e.g. to log solver statistics).
     fn terminate(&mut self, _log: &mut Log) {}
 
-    /// A copy of the model's state. A model whose solver keeps history that the plain-data
-    /// state cannot hold (IDA's step sizes and order) restarts its solver from the snapshot
-    /// here, so that the run continued after fmi2GetFMUstate and a run restored from the
-    /// state are identical.
-    fn snapshot(&mut self) -> Self::State;
+    /// A copy of the model's state. Taking it changes nothing: a run that saves states is
+    /// bit-identical to one that does not. (A solver whose history the plain-data state
+    /// cannot hold, such as IDA's step sizes and order, restarts on `restore`; every restore
+    /// of one state then continues identically.)
+    fn snapshot(&self) -> Self::State;
+
+    /// Checks a state read by fmi2DeSerializeFMUstate (every field in range, lengths that
+    /// match the model) before it can be set; `values` are the variable values saved with
+    /// it, already checked against the variable table. `Err` names the field at fault.
+    fn check_state(_state: &Self::State, _values: &Values) -> Result<(), Self::Error> {
+        Ok(())
+    }
 
     /// Continue from `state`; `values` are the variable values saved with it.
     fn restore(&mut self, values: &Values, state: &Self::State) -> Result<(), Self::Error>;

@@ -1,11 +1,40 @@
 //! The impact force profile: an inline table or a CSV file of (time, force).
+use std::io::Read as _;
+
 use super::error::ModelError;
 
+/// Largest profile CSV read, bytes (a 1 kHz profile over 0.1 s is about 2 KB).
+pub const MAX_PROFILE_CSV_BYTES: u64 = 16 * 1024 * 1024;
+/// Most points of a profile (inline or CSV): 10 s at 10 kHz. The solver stops at every kink
+/// of the profile, so each point costs a little integration time.
+pub const MAX_PROFILE_POINTS: usize = 100_000;
+
+/// Largest |value| of a profile (N for a force): a drop landing peaks at a few kN.
+pub const MAX_PROFILE_VALUE: f64 = 1e5;
+/// Latest time of a profile (s since impact start).
+pub const MAX_PROFILE_TIME_S: f64 = 1000.0;
+
 /// A piecewise-linear force profile, time in seconds since impact start, force in newtons.
+/// Deserializing one (an FMU state) checks it as [`Profile::new`] does.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "RawProfile")]
 pub struct Profile {
     pub time_s: Vec<f64>,
     pub force_n: Vec<f64>,
+}
+
+/// A profile as read, before its checks.
+#[derive(serde::Deserialize)]
+struct RawProfile {
+    time_s: Vec<f64>,
+    force_n: Vec<f64>,
+}
+
+impl TryFrom<RawProfile> for Profile {
+    type Error = ModelError;
+    fn try_from(r: RawProfile) -> Result<Self, ModelError> {
+        Profile::new(r.time_s, r.force_n, "saved state", "profile")
+    }
 }
 
 impl Profile {
@@ -31,10 +60,27 @@ impl Profile {
         if time_s.len() < 2 {
             return Err(bad("needs at least two points".into()));
         }
+        if time_s.len() > MAX_PROFILE_POINTS {
+            return Err(bad(format!(
+                "has {} points, more than the limit of {MAX_PROFILE_POINTS}",
+                time_s.len()
+            )));
+        }
         for (i, (t, f)) in time_s.iter().zip(&force_n).enumerate() {
             if !t.is_finite() || !f.is_finite() {
                 return Err(bad(format!("point {i} is not finite (t = {t}, F = {f})")));
             }
+            if f.abs() > MAX_PROFILE_VALUE || *t > MAX_PROFILE_TIME_S {
+                return Err(bad(format!(
+                    "point {i} (t = {t} s, F = {f}) is beyond the plausible bounds |F| <= {MAX_PROFILE_VALUE:e}, t <= {MAX_PROFILE_TIME_S} s"
+                )));
+            }
+        }
+        if time_s[0] < 0.0 {
+            return Err(bad(format!(
+                "time starts at {} ms: times count from the impact start and must not be negative",
+                time_s[0] * 1e3
+            )));
         }
         if let Some(i) = time_s.windows(2).position(|w| w[1] <= w[0]) {
             return Err(bad(format!(
@@ -48,10 +94,22 @@ impl Profile {
     }
 
     /// Reads a CSV whose header names its time column ([`TimeColumn`]) and then `force_n`;
-    /// the impact starts at `impact_start_s` of simulation time.
+    /// the impact starts at `impact_start_s` of simulation time. The file holds at most
+    /// [`MAX_PROFILE_CSV_BYTES`] (checked while reading: `/dev/zero` is an error, not a hang)
+    /// and [`MAX_PROFILE_POINTS`] rows.
     pub fn from_csv(path: &std::path::Path, impact_start_s: f64) -> Result<Self, ModelError> {
         let (t, f) = read_time_table(path, "force_n", impact_start_s)?;
         Self::new(t, f, &path.display().to_string(), "impact profile")
+    }
+
+    /// [`Profile::from_csv`] on CSV text already in memory; `file` names it in errors.
+    pub fn from_csv_bytes(
+        bytes: &[u8],
+        file: &str,
+        impact_start_s: f64,
+    ) -> Result<Self, ModelError> {
+        let (t, f) = parse_time_table(bytes, file, "force_n", impact_start_s)?;
+        Self::new(t, f, file, "impact profile")
     }
 
     /// Linear interpolation; zero before the first and after the last point.
@@ -149,19 +207,45 @@ pub fn read_time_table(
     impact_start_s: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
     let file = path.display().to_string();
-    let at = |line: usize, message: String| ModelError::Csv {
+    let io = |source| ModelError::Io {
         file: file.clone(),
+        source,
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_PROFILE_CSV_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_PROFILE_CSV_BYTES {
+        return Err(ModelError::Csv {
+            file,
+            line: 0,
+            message: format!(
+                "larger than the limit of {} MiB for an input table",
+                MAX_PROFILE_CSV_BYTES >> 20
+            ),
+        });
+    }
+    parse_time_table(&bytes, &file, value_header, impact_start_s)
+}
+
+/// [`read_time_table`] on CSV text in memory; `file` names it in errors.
+pub fn parse_time_table(
+    bytes: &[u8],
+    file: &str,
+    value_header: &str,
+    impact_start_s: f64,
+) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+    let at = |line: usize, message: String| ModelError::Csv {
+        file: file.to_string(),
         line,
         message,
     };
-    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
-        file: file.clone(),
-        source,
-    })?;
     let mut rdr = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+        .from_reader(bytes);
     let headers = rdr.headers().map_err(|e| at(1, e.to_string()))?.clone();
     let line = |pos: Option<&csv::Position>| pos.map_or(1, |p| p.line() as usize);
     let header_line = line(headers.position());
@@ -191,6 +275,12 @@ pub fn read_time_table(
     for rec in rdr.records() {
         let rec = rec.map_err(|e| at(line(e.position()), e.to_string()))?;
         let n = line(rec.position());
+        if t.len() >= MAX_PROFILE_POINTS {
+            return Err(at(
+                n,
+                format!("more than the limit of {MAX_PROFILE_POINTS} rows"),
+            ));
+        }
         let num = |j: usize, name: &str| -> Result<f64, ModelError> {
             let cell = rec
                 .get(j)

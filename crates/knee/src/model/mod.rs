@@ -3,12 +3,16 @@
 mod error;
 mod impact;
 mod keys;
+pub mod limits;
 mod schema;
+mod shape;
 mod strands;
 mod validate;
 
 pub use error::ModelError;
-pub use impact::{Profile, TIME_HEADERS, TimeColumn, read_time_table};
+pub use impact::{
+    MAX_PROFILE_CSV_BYTES, MAX_PROFILE_POINTS, Profile, TIME_HEADERS, TimeColumn, read_time_table,
+};
 pub use schema::*;
 pub use strands::{Strand, StrandBundle};
 
@@ -73,6 +77,7 @@ impl LoadedModel {
             file: source.to_string(),
             message: e.to_string().trim_end().to_string(),
         })?;
+        shape::check_array_lengths(text, &model, source)?;
         Self::from_model(model, source, base_dir)
     }
 

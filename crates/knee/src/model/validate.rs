@@ -1,4 +1,5 @@
 //! Physical checks of a parsed model. Each failure names the file and the key.
+use super::limits::*;
 use super::{CABLE_NAMES, LIGAMENT_NAMES, ModelError, StrandBundle, schema::*};
 
 struct Checker<'a> {
@@ -36,8 +37,37 @@ impl Checker<'_> {
             Err(self.err(key, format!("must not be negative, found {v}")))
         }
     }
+    fn at_most(&self, key: &str, v: f64, max: f64, unit: &str) -> Result<(), ModelError> {
+        if v.abs() <= max {
+            Ok(())
+        } else {
+            Err(self.err(
+                key,
+                format!("{v} {unit} is beyond the plausible bound of {max} {unit}"),
+            ))
+        }
+    }
+    /// A coordinate (mm): finite and within [`MAX_COORDINATE_MM`].
+    fn coordinate(&self, key: &str, v: f64) -> Result<(), ModelError> {
+        self.finite(key, v)?;
+        self.at_most(key, v, MAX_COORDINATE_MM, "mm")
+    }
     fn point(&self, key: &str, p: &[f64]) -> Result<(), ModelError> {
-        p.iter().try_for_each(|&v| self.finite(key, v))
+        p.iter().try_for_each(|&v| self.coordinate(key, v))
+    }
+    /// A radius, thickness or length (mm): positive and within [`MAX_LENGTH_MM`].
+    fn length(&self, key: &str, v: f64) -> Result<(), ModelError> {
+        self.positive(key, v)?;
+        self.at_most(key, v, MAX_LENGTH_MM, "mm")
+    }
+    /// A signed radius (mm, 0 = flat): finite and within [`MAX_LENGTH_MM`].
+    fn signed_radius(&self, key: &str, v: f64) -> Result<(), ModelError> {
+        self.finite(key, v)?;
+        self.at_most(key, v, MAX_LENGTH_MM, "mm (use 0 for a flat surface)")
+    }
+    fn mass(&self, key: &str, v: f64) -> Result<(), ModelError> {
+        self.positive(key, v)?;
+        self.at_most(key, v, MAX_MASS_KG, "kg")
     }
     fn body_name(&self, key: &str, name: &str, allowed: &[&str]) -> Result<(), ModelError> {
         if allowed.contains(&name) {
@@ -59,15 +89,15 @@ impl Checker<'_> {
             &format!("{key}.max_damping_n_s_per_m"),
             l.max_damping_n_s_per_m,
         )?;
-        self.positive(&format!("{key}.damping_depth_mm"), l.damping_depth_mm)?;
-        self.positive(
+        self.length(&format!("{key}.damping_depth_mm"), l.damping_depth_mm)?;
+        self.length(
             &format!("{key}.cartilage_thickness_mm"),
             l.cartilage_thickness_mm,
         )
     }
     fn compartment(&self, key: &str, c: &TibiofemoralCompartment) -> Result<(), ModelError> {
         if let Some(m) = &c.mesh {
-            self.positive(&format!("{key}.mesh.thickness_mm"), m.thickness_mm)?;
+            self.length(&format!("{key}.mesh.thickness_mm"), m.thickness_mm)?;
             self.positive(
                 &format!("{key}.mesh.youngs_modulus_mpa"),
                 m.youngs_modulus_mpa,
@@ -89,11 +119,11 @@ impl Checker<'_> {
             &format!("{key}.condyle.sagittal_center_mm"),
             &c.condyle.sagittal_center_mm,
         )?;
-        self.positive(
+        self.length(
             &format!("{key}.condyle.sagittal_radius_mm"),
             c.condyle.sagittal_radius_mm,
         )?;
-        self.positive(
+        self.length(
             &format!("{key}.condyle.coronal_radius_mm"),
             c.condyle.coronal_radius_mm,
         )?;
@@ -103,18 +133,18 @@ impl Checker<'_> {
                 "must be smaller than the sagittal radius",
             ));
         }
-        self.finite(&format!("{key}.condyle.center_z_mm"), c.condyle.center_z_mm)?;
+        self.coordinate(&format!("{key}.condyle.center_z_mm"), c.condyle.center_z_mm)?;
         self.flexion_facet(key, &c.condyle)?;
         self.point(&format!("{key}.plateau.vertex_mm"), &c.plateau.vertex_mm)?;
         self.finite(
             &format!("{key}.plateau.posterior_slope_deg"),
             c.plateau.posterior_slope_deg,
         )?;
-        self.finite(
+        self.signed_radius(
             &format!("{key}.plateau.sagittal_radius_mm"),
             c.plateau.sagittal_radius_mm,
         )?;
-        self.finite(
+        self.signed_radius(
             &format!("{key}.plateau.coronal_radius_mm"),
             c.plateau.coronal_radius_mm,
         )?;
@@ -159,8 +189,49 @@ impl Checker<'_> {
     }
 }
 
+/// A body point (mm, unscaled) at the imaging pose in the femoral frame: the femur and tibia
+/// frames coincide there, the patella sits at `geometry.patella_origin_at_extension_mm`,
+/// flexed by `patella_flexion_at_extension_deg` (as `physics::knee` places it).
+fn at_rest_mm(g: &Geometry, body: &str, p: &PointMm) -> [f64; 3] {
+    if body != "patella" {
+        return *p;
+    }
+    let (sin, cos) = (-g.patella_flexion_at_extension_deg).to_radians().sin_cos();
+    let o = &g.patella_origin_at_extension_mm;
+    [
+        o[0] + cos * p[0] - sin * p[1],
+        o[1] + sin * p[0] + cos * p[1],
+        o[2] + p[2],
+    ]
+}
+
 impl Checker<'_> {
-    fn strand_bundle(&self, k: &str, b: &StrandBundle) -> Result<(), ModelError> {
+    /// A ligament strand must have a length at the imaging pose (its slack length derives
+    /// from it; zero gives an infinite strain).
+    fn strand_length(
+        &self,
+        key: &str,
+        g: &Geometry,
+        (origin_body, origin): (&str, &PointMm),
+        (insertion_body, insertion): (&str, &PointMm),
+    ) -> Result<(), ModelError> {
+        let (a, b) = (
+            at_rest_mm(g, origin_body, origin),
+            at_rest_mm(g, insertion_body, insertion),
+        );
+        let len = (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+        if len >= MIN_LIGAMENT_LENGTH_MM {
+            return Ok(());
+        }
+        Err(self.err(
+            key,
+            format!(
+                "origin and insertion are {len:.3} mm apart at full extension; a ligament needs at least {MIN_LIGAMENT_LENGTH_MM} mm"
+            ),
+        ))
+    }
+
+    fn strand_bundle(&self, k: &str, b: &StrandBundle, g: &Geometry) -> Result<(), ModelError> {
         self.body_name(
             &format!("{k}.origin_body"),
             &b.origin_body,
@@ -191,7 +262,13 @@ impl Checker<'_> {
             let sk = format!("{k}.strands.{i} ({})", s.name);
             self.point(&format!("{sk}.origin_mm"), &s.origin_mm)?;
             self.point(&format!("{sk}.insertion_mm"), &s.insertion_mm)?;
-            self.positive(&format!("{sk}.slack_length_mm"), s.slack_length_mm)?;
+            self.strand_length(
+                &format!("{sk}.insertion_mm"),
+                g,
+                (&b.origin_body, &s.origin_mm),
+                (&b.insertion_body, &s.insertion_mm),
+            )?;
+            self.length(&format!("{sk}.slack_length_mm"), s.slack_length_mm)?;
             self.non_negative(
                 &format!("{sk}.stiffness_n_per_strain"),
                 s.stiffness_n_per_strain,
@@ -210,6 +287,13 @@ impl Checker<'_> {
 pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
     let c = Checker { file };
     c.positive("geometry.scale", m.geometry.scale)?;
+    let (lo, hi) = SCALE_RANGE;
+    if !(lo..=hi).contains(&m.geometry.scale) {
+        return Err(c.err(
+            "geometry.scale",
+            format!("must lie in {lo}..{hi}, found {}", m.geometry.scale),
+        ));
+    }
     c.point(
         "geometry.patella_origin_at_extension_mm",
         &m.geometry.patella_origin_at_extension_mm,
@@ -223,14 +307,28 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
         ("tibia", &m.bodies.tibia),
         ("patella", &m.bodies.patella),
     ] {
-        c.positive(&format!("bodies.{name}.mass_kg"), b.mass_kg)?;
+        c.mass(&format!("bodies.{name}.mass_kg"), b.mass_kg)?;
         c.point(&format!("bodies.{name}.com_mm"), &b.com_mm)?;
         for (i, &v) in b.inertia_kg_m2.iter().enumerate() {
-            c.positive(&format!("bodies.{name}.inertia_kg_m2.{i}"), v)?;
+            let key = format!("bodies.{name}.inertia_kg_m2.{i}");
+            c.positive(&key, v)?;
+            c.at_most(&key, v, MAX_INERTIA_KG_M2, "kg m²")?;
         }
     }
     c.non_negative("rig.gravity_m_per_s2", m.rig.gravity_m_per_s2)?;
+    c.at_most(
+        "rig.gravity_m_per_s2",
+        m.rig.gravity_m_per_s2,
+        MAX_GRAVITY_M_PER_S2,
+        "m/s²",
+    )?;
     c.non_negative("rig.slide_carriage_mass_kg", m.rig.slide_carriage_mass_kg)?;
+    c.at_most(
+        "rig.slide_carriage_mass_kg",
+        m.rig.slide_carriage_mass_kg,
+        MAX_MASS_KG,
+        "kg",
+    )?;
     c.point("rig.hip_joint_femur_mm", &m.rig.hip_joint_femur_mm)?;
     c.point("rig.ankle_joint_tibia_mm", &m.rig.ankle_joint_tibia_mm)?;
     c.non_negative("rig.spin_spring_n_m_per_rad", m.rig.spin_spring_n_m_per_rad)?;
@@ -270,7 +368,7 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
         }
     }
     for (name, b) in &m.strand_bundles {
-        c.strand_bundle(&format!("strand_bundles.{name}"), b)?;
+        c.strand_bundle(&format!("strand_bundles.{name}"), b, &m.geometry)?;
     }
     for (name, l) in &m.ligaments {
         let k = format!("ligaments.{name}");
@@ -305,6 +403,12 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
         )?;
         c.point(&format!("{k}.origin_mm"), &l.origin_mm)?;
         c.point(&format!("{k}.insertion_mm"), &l.insertion_mm)?;
+        c.strand_length(
+            &format!("{k}.insertion_mm"),
+            &m.geometry,
+            (&l.origin_body, &l.origin_mm),
+            (&l.insertion_body, &l.insertion_mm),
+        )?;
     }
     c.compartment("contact.medial", &m.contact.medial)?;
     c.compartment("contact.lateral", &m.contact.lateral)?;
@@ -313,7 +417,7 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
         "contact.patellofemoral.groove_center_mm",
         &pf.groove_center_mm,
     )?;
-    c.positive(
+    c.length(
         "contact.patellofemoral.groove_radius_mm",
         pf.groove_radius_mm,
     )?;
@@ -327,7 +431,7 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
             "must be below 180",
         ));
     }
-    c.positive("contact.patellofemoral.facet_radius_mm", pf.facet_radius_mm)?;
+    c.length("contact.patellofemoral.facet_radius_mm", pf.facet_radius_mm)?;
     pf.facet_yz_mm
         .iter()
         .try_for_each(|p| c.point("contact.patellofemoral.facet_yz_mm", p))?;
@@ -363,7 +467,7 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
         c.non_negative(&format!("{k}.pretension_n"), cb.pretension_n)?;
         if let Some(w) = &cb.wrap_cylinder {
             c.point(&format!("{k}.wrap_cylinder.center_mm"), &w.center_mm)?;
-            c.positive(&format!("{k}.wrap_cylinder.radius_mm"), w.radius_mm)?;
+            c.length(&format!("{k}.wrap_cylinder.radius_mm"), w.radius_mm)?;
         }
     }
     let d = &m.damping;
@@ -412,6 +516,25 @@ pub fn check(m: &Model, file: &str) -> Result<(), ModelError> {
     c.positive("solver.atol_velocity", s.atol_velocity)?;
     c.positive("solver.t_end_s", s.t_end_s)?;
     c.positive("solver.output_step_s", s.output_step_s)?;
+    if s.output_step_s > s.t_end_s {
+        return Err(c.err(
+            "solver.output_step_s",
+            format!(
+                "{} s is longer than the run (solver.t_end_s = {} s)",
+                s.output_step_s, s.t_end_s
+            ),
+        ));
+    }
+    let samples = output_samples(s.t_end_s, s.output_step_s);
+    if samples > MAX_OUTPUT_SAMPLES {
+        return Err(c.err(
+            "solver.t_end_s",
+            format!(
+                "{} s in output steps of {} s (solver.output_step_s) gives {samples:.3e} output samples, more than the limit of {MAX_OUTPUT_SAMPLES:.0}",
+                s.t_end_s, s.output_step_s
+            ),
+        ));
+    }
     c.positive("solver.max_step_s", s.max_step_s)?;
     c.positive("solver.equilibrium_tolerance", s.equilibrium_tolerance)?;
     Ok(())

@@ -25,6 +25,33 @@ pub const WT: usize = 20;
 pub const VP: usize = 23;
 pub const WP: usize = 26;
 
+/// The name of entry `i` of y, in plain words (for solver messages), e.g. "tibia quaternion
+/// x (q_t[1])" or "patella velocity z (v_p[2])".
+pub fn component_name(i: usize) -> String {
+    const GROUPS: [(usize, &str, &str, &[&str]); 10] = [
+        (S, "slide position", "s", &[""]),
+        (QF, "femur quaternion", "q_f", &["w", "x", "y", "z"]),
+        (QT, "tibia quaternion", "q_t", &["w", "x", "y", "z"]),
+        (PP, "patella position", "p_p", &["x", "y", "z"]),
+        (QP, "patella quaternion", "q_p", &["w", "x", "y", "z"]),
+        (SD, "slide speed", "s'", &[""]),
+        (WF, "femur angular velocity", "w_f", &["x", "y", "z"]),
+        (WT, "tibia angular velocity", "w_t", &["x", "y", "z"]),
+        (VP, "patella velocity", "v_p", &["x", "y", "z"]),
+        (WP, "patella angular velocity", "w_p", &["x", "y", "z"]),
+    ];
+    GROUPS
+        .iter()
+        .find(|(start, .., axes)| (*start..start + axes.len()).contains(&i))
+        .map_or_else(
+            || format!("unknown {i} (the state has {N_STATE})"),
+            |(start, what, sym, axes)| match axes[i - start] {
+                "" => format!("{what} ({sym})"),
+                axis => format!("{what} {axis} ({sym}[{}])", i - start),
+            },
+        )
+}
+
 /// Fixed rig geometry in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigFrame {

@@ -8,16 +8,18 @@ mod prepare;
 mod problem;
 mod run;
 mod session;
+mod state_check;
 mod summary;
 
 pub use cache::EquilibriumCache;
 pub use channels::{CONTACT_NAMES, Channel, channel_index, channels, values as channel_values_of};
 pub use inputs::{Inputs, LoadSource, ProfileLoads};
 pub use jacobian::jacobian;
-pub use prepare::{Prepared, ida_options, prepare};
+pub use prepare::{Prepared, ida_options, prepare, prepare_under};
 pub use problem::LandingProblem;
 pub use run::{RunResult, run_landing, run_landing_with};
 pub use session::{BodyPose, BodyPoses, Session, SessionState};
+pub use state_check::check_session_state;
 pub use summary::{SolverSummary, Summary, summarize};
 
 use crate::physics::equilibrium::EquilibriumError;
@@ -33,8 +35,35 @@ pub enum SimError {
         #[source]
         source: IdaError,
     },
+    /// IDA failed while integrating: where, why, and the unknown with the largest weighted
+    /// local error estimate.
+    #[error(
+        "model {file}: the solver failed at t = {t} s: {source}; largest weighted local error: {variable}"
+    )]
+    Solver {
+        file: String,
+        t: f64,
+        variable: String,
+        #[source]
+        source: Box<IdaError>,
+    },
     #[error("input `{name}` is not finite at t = {t} s")]
     InvalidInput { name: String, t: f64 },
+    #[error(
+        "solver.t_end_s / solver.output_step_s gives {samples:.3e} output samples, more than the limit of {}",
+        crate::model::limits::MAX_OUTPUT_SAMPLES
+    )]
+    TooManySamples { samples: f64 },
+    /// The quadriceps force held from t = 0 (a host's input) exceeds the tension that holds
+    /// the initial flexion: the cable would have to push.
+    #[error(
+        "the quadriceps force of {extra_n} N held from t = 0 is more than the {needed_n:.1} N that hold the initial flexion: the solved pretension would be {pretension_n:.1} N, and a cable cannot push"
+    )]
+    CablePush {
+        extra_n: f64,
+        needed_n: f64,
+        pretension_n: f64,
+    },
     #[error("bad state: {message}")]
     BadState { message: String },
 }

@@ -29,6 +29,8 @@ pub struct Prepared {
     /// Slide position at the equilibrium.
     pub slide0: f64,
     pub ida_options: IdaOptions,
+    /// The constant loads the equilibrium holds against (zero before an impact profile).
+    pub loads: Loads,
 }
 
 /// IDA options of a model: tolerances per component group, step limit.
@@ -61,8 +63,14 @@ pub fn ida_options(lm: &LoadedModel) -> IdaOptions {
     }
 }
 
-/// Resolves the model and solves the equilibrium.
+/// Resolves the model and solves the equilibrium without external loads.
 pub fn prepare(lm: &LoadedModel) -> Result<Prepared, SimError> {
+    prepare_under(lm, &Loads::default())
+}
+
+/// Resolves the model and solves the equilibrium under constant `loads` (a host's inputs at
+/// t = 0): with the quadriceps pretension solved, the knee keeps its initial flexion.
+pub fn prepare_under(lm: &LoadedModel, loads: &Loads) -> Result<Prepared, SimError> {
     let knee = KneeModel::new(lm);
     let s = lm.model.geometry.scale;
     let [x, y, z] = PATELLA_GUESS_25_MM;
@@ -77,10 +85,18 @@ pub fn prepare(lm: &LoadedModel) -> Result<Prepared, SimError> {
     let eq = equilibrium::solve(
         &mut system,
         &guess,
-        &Loads::default(),
+        loads,
         lm.model.solver.equilibrium_tolerance,
         400,
     )?;
+    let extra = loads.cable_extra_force[0];
+    if system.knee.solve_quadriceps_pretension && eq.quadriceps_pretension < 0.0 {
+        return Err(SimError::CablePush {
+            extra_n: extra,
+            needed_n: extra + eq.quadriceps_pretension,
+            pretension_n: eq.quadriceps_pretension,
+        });
+    }
     // Freeze the cables' reference lengths at the equilibrium: tension = T0 + k (L − L_init).
     let mut rep = ForceReport::default();
     system.wrenches(&eq.y, &Loads::default(), Some(&mut rep));
@@ -94,5 +110,6 @@ pub fn prepare(lm: &LoadedModel) -> Result<Prepared, SimError> {
         system,
         equilibrium: eq,
         ida_options: ida_options(lm),
+        loads: *loads,
     })
 }

@@ -3,6 +3,7 @@
 use std::time::Instant;
 
 use crate::model::LoadedModel;
+use crate::model::limits::{MAX_OUTPUT_SAMPLES, output_samples};
 use ida::IdaStats;
 
 use super::SimError;
@@ -45,11 +46,16 @@ pub fn run_landing_with(lm: &LoadedModel, cache: &EquilibriumCache) -> Result<Ru
 }
 
 fn run_from(lm: &LoadedModel, prepared: Prepared, start: Instant) -> Result<RunResult, SimError> {
+    let s = &lm.model.solver;
+    // Validation bounds the count; a model built in code without it is stopped here.
+    let samples = output_samples(s.t_end_s, s.output_step_s);
+    if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES {
+        return Err(SimError::TooManySamples { samples });
+    }
     let profile = ProfileLoads::from_model(lm);
     let breakpoints = profile.breakpoints();
     let mut session = Session::with_prepared(lm, prepared, LoadSource::Profile(profile.clone()))?;
     let equilibrium_ms = start.elapsed().as_secs_f64() * 1e3;
-    let s = &lm.model.solver;
     let n_out = (s.t_end_s / s.output_step_s).round() as usize;
     let nch = channels().len();
     let (mut time, mut values) = (Vec::with_capacity(n_out + 1), Vec::with_capacity(n_out + 1));

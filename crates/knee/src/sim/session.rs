@@ -7,7 +7,7 @@ use ida::{CalcIcMode, Ida, IdaStats};
 use super::SimError;
 use super::channels::{self, Channel};
 use super::inputs::{Inputs, LoadSource, ProfileLoads};
-use super::prepare::{Prepared, prepare};
+use super::prepare::{Prepared, prepare_under};
 use super::problem::LandingProblem;
 
 /// Stop time that never limits a step (IDA cannot clear a stop time once set).
@@ -21,6 +21,11 @@ pub struct SessionState {
     pub yp: Vec<f64>,
     pub loads: LoadSource,
     pub rtol: f64,
+    /// The constant loads the pre-impact equilibrium was solved under (a host's inputs at
+    /// t = 0): the cable reference lengths and the quadriceps pretension follow from it, so
+    /// a session restored elsewhere solves the same equilibrium.
+    #[serde(default)]
+    pub rest_loads: Loads,
 }
 
 /// World pose of one body: x_world = position + R(quaternion) · x_body, SI.
@@ -45,6 +50,8 @@ pub struct Session {
     stats_offset: IdaStats,
     /// Re-initialisations of IDA after input jumps (not counting `restore`).
     reinits: usize,
+    /// The model file, named in solver errors.
+    source: String,
 }
 
 impl Session {
@@ -66,8 +73,14 @@ impl Session {
     }
 
     /// As `new`, with any load source.
+    /// A host's inputs held from t = 0 load the equilibrium; the model's profile does not
+    /// (the knee rests before the impact).
     pub fn with_loads(lm: &LoadedModel, loads: LoadSource) -> Result<Self, SimError> {
-        Self::with_prepared(lm, prepare(lm)?, loads)
+        let at_rest = match &loads {
+            LoadSource::Held { .. } => loads.at(0.0),
+            LoadSource::Profile(_) => Loads::default(),
+        };
+        Self::with_prepared(lm, prepare_under(lm, &at_rest)?, loads)
     }
 
     /// As `with_loads`, from an equilibrium already solved for `lm` (e.g. by an
@@ -94,9 +107,10 @@ impl Session {
             rtol,
             stats_offset: IdaStats::default(),
             reinits: 0,
+            source: lm.source.clone(),
         };
-        // y' = 0 is consistent only if the loads vanish at t = 0; otherwise correct it.
-        if s.ida.problem().loads.at(0.0) != crate::physics::Loads::default() {
+        // y' = 0 is consistent only under the equilibrium's loads; otherwise correct it.
+        if s.ida.problem().loads.at(0.0) != s.prepared.loads {
             s.needs_reinit = true;
         }
         Ok(s)
@@ -159,6 +173,25 @@ impl Session {
         Ok(())
     }
 
+    /// A solver failure naming the time, the model file and the unknown at fault.
+    fn solver_error(&self, source: ida::IdaError) -> SimError {
+        SimError::Solver {
+            file: self.source.clone(),
+            t: source.time().unwrap_or(self.ida.t()),
+            variable: self.ida.largest_weighted_error().map_or_else(
+                || "none (no step was attempted)".to_string(),
+                |w| {
+                    format!(
+                        "{} ({:.3e} times its tolerance)",
+                        crate::physics::state::component_name(w.index),
+                        w.weighted
+                    )
+                },
+            ),
+            source: Box::new(source),
+        }
+    }
+
     fn reinit(&mut self) -> Result<(), SimError> {
         let t = self.ida.t();
         let y = self.ida.y().to_vec();
@@ -170,7 +203,7 @@ impl Session {
             .map_err(|e| SimError::Ida { source: e })?;
         self.ida
             .calc_ic(CalcIcMode::AlgebraicAndDerivatives, t + 1e-6)
-            .map_err(|e| SimError::Ida { source: e })?;
+            .map_err(|e| self.solver_error(e))?;
         self.needs_reinit = false;
         self.reinits += 1;
         Ok(())
@@ -212,9 +245,7 @@ impl Session {
                 .set_stop_time(stop)
                 .map_err(|e| SimError::Ida { source: e })?;
         }
-        self.ida
-            .solve_to(t)
-            .map_err(|e| SimError::Ida { source: e })?;
+        self.ida.solve_to(t).map_err(|e| self.solver_error(e))?;
         Ok(())
     }
 
@@ -281,10 +312,28 @@ impl Session {
             yp: self.ida.yp().to_vec(),
             loads: self.ida.problem().loads.clone(),
             rtol: self.rtol,
+            rest_loads: self.prepared.loads,
         }
     }
 
+    /// A new session of `lm` continuing from `s` (in another instance or process): the
+    /// equilibrium solved under the state's rest loads, then the state restored.
+    pub fn from_state(lm: &LoadedModel, s: &SessionState) -> Result<Self, SimError> {
+        let prepared = prepare_under(lm, &s.rest_loads)?;
+        let mut session = Self::with_prepared(lm, prepared, s.loads.clone())?;
+        session.restore(s)?;
+        Ok(session)
+    }
+
+    /// Continues from `s`, a state of a session with the same model and rest loads.
     pub fn restore(&mut self, s: &SessionState) -> Result<(), SimError> {
+        if s.rest_loads != self.prepared.loads {
+            return Err(SimError::BadState {
+                message:
+                    "the state was saved by a session whose equilibrium held other loads at t = 0"
+                        .into(),
+            });
+        }
         if s.y.len() != self.ida.y().len() || s.yp.len() != s.y.len() {
             return Err(SimError::BadState {
                 message: format!(

@@ -1,0 +1,29 @@
+//! The bounds a model file must keep: plausible physical values (a knee is about 0.1 m across
+//! and weighs a few kilograms) and the work one run may ask for. Checked by
+//! [`super::validate::check`] before anything is computed, each error naming file and key.
+
+/// Largest |coordinate| of any point (Lenhart frames, unscaled, mm): the rig's joints lie
+/// about 190 mm from the knee; 1 m is far beyond any knee or rig.
+pub const MAX_COORDINATE_MM: f64 = 1000.0;
+/// Largest radius, thickness or length (mm), for the same reason.
+pub const MAX_LENGTH_MM: f64 = 1000.0;
+/// Shortest ligament strand at the imaging pose (unscaled, mm): the shortest strand of the
+/// Lenhart 2015 knee is over 10 mm; a zero length gives an infinite strain.
+pub const MIN_LIGAMENT_LENGTH_MM: f64 = 1.0;
+/// Heaviest body or carriage (kg): the paper's femur and tibia with their pots are about 1 kg.
+pub const MAX_MASS_KG: f64 = 100.0;
+/// Largest principal moment of inertia (kg m²).
+pub const MAX_INERTIA_KG_M2: f64 = 10.0;
+/// `geometry.scale`: from a child's knee to twice an adult's.
+pub const SCALE_RANGE: (f64, f64) = (0.25, 4.0);
+/// Largest gravity (m/s²).
+pub const MAX_GRAVITY_M_PER_S2: f64 = 100.0;
+/// Most output samples of one run (t_end / output_step + 1): each holds every channel and
+/// three body poses (about 1 KB), so 10⁵ samples are about 100 MB (just under 10 s at
+/// 0.1 ms).
+pub const MAX_OUTPUT_SAMPLES: f64 = 100_000.0;
+
+/// The number of output samples of a run, t = 0 included (what [`MAX_OUTPUT_SAMPLES`] bounds).
+pub fn output_samples(t_end_s: f64, output_step_s: f64) -> f64 {
+    (t_end_s / output_step_s).round() + 1.0
+}
