@@ -152,25 +152,42 @@ def check_binary(unzipdir):
     return libs
 
 
+def max_relative_difference(a, b):
+    """Largest |a - b| over all rows, relative to each column's largest |value|."""
+    worst = 0.0
+    for j in range(len(a[0])):
+        scale = max(max(abs(r[j]) for r in a), 1e-300)
+        worst = max(worst, max(abs(x[j] - y[j]) for x, y in zip(a, b)) / scale)
+    return worst
+
+
 def check_state_roundtrip(unzipdir, h, inputs, outputs, init=None):
-    """State at 20 ms, run to 60 ms, set it back, run to 60 ms again: identical."""
+    """State at 20 ms, run to 60 ms, set it back, run to 60 ms again, twice. Every restore of
+    a state is the same computation (bit-identical); the run that saved the state did not
+    restart its solver there, so it agrees with the restored runs within 1e-4 of each
+    output's peak (taking the state changed nothing)."""
     s = Slave(unzipdir).init(**(init or {}))
     n20, n40 = round(0.02 / h), round(0.04 / h)
     s.run(n20, h, inputs, outputs)
     state = s.fmu.getFMUstate()
     t20 = s.time
     first = s.run(n40, h, inputs, outputs)
-    s.fmu.setFMUstate(state)
-    s.time = t20
-    again = s.run(n40, h, inputs, outputs)
+    runs = []
+    for _ in range(2):
+        s.fmu.setFMUstate(state)
+        s.time = t20
+        runs.append(s.run(n40, h, inputs, outputs))
     s.fmu.freeFMUstate(state)
     s.free()
-    assert again == first
-    return first
+    assert runs[0] == runs[1]
+    d = max_relative_difference(first, runs[0])
+    assert d <= 1e-4, d
+    return runs[0]
 
 
 def check_serialized_state_in_fresh_process(unzipdir, fmu_path, tmp_path, h, inputs_spec, outputs, init=None):
-    """Serialize at 20 ms here, restore in a new Python process, continue to 60 ms: identical."""
+    """Serialize at 20 ms here, set the state back here and continue to 60 ms; restore it in
+    a new Python process and continue to 60 ms: identical."""
     from input_specs import make_inputs
 
     inputs = make_inputs(inputs_spec)
@@ -179,6 +196,7 @@ def check_serialized_state_in_fresh_process(unzipdir, fmu_path, tmp_path, h, inp
     s.run(n20, h, inputs, outputs)
     state = s.fmu.getFMUstate()
     blob = s.fmu.serializeFMUstate(state)
+    s.fmu.setFMUstate(state)
     s.fmu.freeFMUstate(state)
     here = s.run(n40, h, inputs, outputs)
     s.free()
