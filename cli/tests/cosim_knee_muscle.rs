@@ -96,26 +96,29 @@ fn knee_muscle_example_couples_force_and_length_per_ordering() {
     let mean = produced.iter().sum::<f64>() / produced.len() as f64;
     assert!(mean > 50.0, "mean muscle force {mean} N");
 
-    // the same landing with the passive cable alone: the muscle's extra quadriceps force
-    // pulls the tibia forward, so before the impact (t < 10 ms, when the cable-only knee rests
-    // at its equilibrium) the ACL is strained more with the muscle than without
+    // the same landing with the passive cable alone. The knee's equilibrium holds the inputs
+    // set before initialization (issue 14): the muscle's force at t = 0 is taken up by the
+    // solved pretension, so both knees rest until the impact at 10 ms (before, the muscle
+    // moved the knee there: 25.00 -> 23.47 deg and a hump in the ACL strain), and they part
+    // during the landing, where the muscle's force follows its own dynamics.
     let c = collect(&ex.join("knee_cable_only.toml"));
+    let strain = |res: &Collected| col(res, "knee.acl.relative_strain");
     let pre = |res: &Collected| -> f64 {
-        let v = col(res, "knee.acl.relative_strain");
         let n = res.times.iter().filter(|&&t| t < 0.01).count();
-        v[..n].iter().sum::<f64>() / n as f64
+        strain(res)[..n].iter().map(|v| v.abs()).fold(0.0, f64::max)
     };
+    let peak = |res: &Collected| strain(res).iter().cloned().fold(f64::MIN, f64::max);
     let (with_muscle, cable_only) = (pre(&r), pre(&c));
+    let (peak_muscle, peak_cable) = (peak(&r), peak(&c));
     eprintln!(
-        "mean pre-impact ACL relative strain: muscle-driven {with_muscle:.5}, cable-only {cable_only:.5}"
+        "largest pre-impact |ACL relative strain|: muscle-driven {with_muscle:e}, cable-only {cable_only:e}; peaks {peak_muscle:.5} and {peak_cable:.5}"
     );
+    for (what, v) in [("cable-only", cable_only), ("muscle-driven", with_muscle)] {
+        assert!(v < 1e-6, "the {what} knee must rest before impact: {v}");
+    }
     assert!(
-        cable_only.abs() < 1e-6,
-        "cable-only knee must rest before impact: {cable_only}"
-    );
-    assert!(
-        with_muscle > cable_only + 1e-3,
-        "{with_muscle} vs {cable_only}"
+        (peak_muscle - peak_cable).abs() > 1e-4,
+        "{peak_muscle} vs {peak_cable}"
     );
 }
 

@@ -193,7 +193,9 @@ impl KneeLandingFmu {
             source,
         })?;
         s.set_rtol(rtol)?;
-        log.info("logEvents", format!("KneeLanding: model {}, IDA rtol {rtol}, {BUILTIN_PROFILE} = {builtin}; pre-impact equilibrium solved", lm.source));
+        let eq = &s.prepared().equilibrium;
+        let rest_deg = lm.model.initial.flexion_deg + eq.flexion_error.to_degrees();
+        log.info("logEvents", format!("KneeLanding: model {}, IDA rtol {rtol}, {BUILTIN_PROFILE} = {builtin}; pre-impact equilibrium solved at {rest_deg:.3} deg flexion, quadriceps pretension {:.1} N", lm.source, eq.quadriceps_pretension));
         self.profile = builtin.then_some(profile);
         self.session = Some(s);
         self.playing_profile = builtin && quiet;

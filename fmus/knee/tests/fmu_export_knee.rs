@@ -454,44 +454,46 @@ fn a_discarded_step_is_not_a_termination_and_keeps_the_last_good_state() {
 
 #[test]
 fn inputs_set_in_initialization_load_the_pre_impact_equilibrium() {
-    // A coupled muscle's force on the quadriceps cable from t = 0, half the tension that
-    // holds the initial flexion: the solved pretension takes up the rest, so the knee stays
-    // at its initial flexion until the impact at 10 ms.
+    // A coupled muscle's force on the quadriceps cable from t = 0, at half and at three
+    // times the tension that holds the initial flexion: the solved pretension of the rig's
+    // spring makes up the difference (negative in the second case; the line's total tension
+    // stays that holding tension), so the knee rests at its initial flexion and does not move
+    // before the impact at 10 ms.
     let lm = LoadedModel::default_shin2007();
     let needed = kneesim::sim::prepare(&lm)
         .unwrap()
         .equilibrium
         .quadriceps_pretension;
     assert!(needed > 10.0, "{needed}");
-    let quad = vr("input.cable.quadriceps.force");
-    // More than that tension: the cable would have to push, and initialization says so.
-    let (mut i, lines) = instance(true, None);
-    assert_eq!(i.set_real(&[quad], &[1.5 * needed]), Status::Ok);
-    assert_eq!(i.exit_initialization_mode(), Status::Error);
-    let log = lines.lock().unwrap();
-    assert!(
-        log.iter().any(|(_, m)| m.contains("a cable cannot push")),
-        "{log:?}"
-    );
-    drop(log);
-    let (mut i, _) = instance(true, None);
-    assert_eq!(i.set_real(&[quad], &[0.5 * needed]), Status::Ok);
-    init(&mut i);
-    let flexion = vr("knee.flexion");
     let start = lm.model.initial.flexion_deg.to_radians();
-    let mut worst = 0.0f64;
-    for _ in 0..9 {
-        let t = i.time();
-        assert_eq!(i.do_step(t, H), Status::Ok);
+    let (quad, flexion) = (vr("input.cable.quadriceps.force"), vr("knee.flexion"));
+    let mut rest = Vec::new();
+    for share in [0.5, 3.0] {
+        let (mut i, lines) = instance(true, None);
+        assert_eq!(i.set_real(&[quad], &[share * needed]), Status::Ok);
+        let status = i.exit_initialization_mode();
+        assert_eq!(status, Status::Ok, "{:?}", lines.lock().unwrap());
         let mut x = [0.0];
         assert_eq!(i.get_real(&[flexion], &mut x), Status::Ok);
-        worst = worst.max((x[0] - start).abs());
+        let at0 = x[0];
+        let mut worst = 0.0f64;
+        for _ in 0..9 {
+            let t = i.time();
+            assert_eq!(i.do_step(t, H), Status::Ok);
+            assert_eq!(i.get_real(&[flexion], &mut x), Status::Ok);
+            worst = worst.max((x[0] - at0).abs());
+        }
+        eprintln!(
+            "quadriceps input {:.1} N: rest flexion {:.3} deg, drift before the impact {worst:e} rad",
+            share * needed,
+            at0.to_degrees()
+        );
+        assert!(worst < 1e-6, "the knee moved by {} deg", worst.to_degrees());
+        rest.push(at0);
     }
-    eprintln!(
-        "flexion drift before the impact under {} N: {worst:e} rad",
-        0.5 * needed
-    );
-    assert!(worst < 1e-6, "the knee moved by {} deg", worst.to_degrees());
+    for r in rest {
+        assert!((r - start).abs() < 1e-6, "rest at {r} rad, not {start}");
+    }
 }
 
 #[test]

@@ -206,11 +206,15 @@ pub fn evaluate(ctx: &ForceContext, bd: &Bodies, mut report: Option<&mut ForceRe
         } else {
             c.pretension
         };
-        let elastic = match ctx.cable_ref_length {
-            Some(l0) => (t0 + c.stiffness * (len - l0[i])).max(0.0),
-            None => t0,
+        // The line's tension is the rig's spring plus the host's force (a coupled muscle),
+        // and a cable cannot push: the sum is at least zero. (A muscle pulling from t = 0
+        // more than holds the initial flexion leaves the spring a negative pretension.)
+        let t = match ctx.cable_ref_length {
+            Some(l0) => {
+                (t0 + c.stiffness * (len - l0[i]) + ctx.loads.cable_extra_force[i]).max(0.0)
+            }
+            None => t0 + ctx.loads.cable_extra_force[i],
         };
-        let t = elastic + ctx.loads.cable_extra_force[i];
         // The mount (and any wrapping cylinder) is on the mount body: its net reaction is the
         // opposite force along the same line of action.
         w.add(bd, c.body, &a, &(u * t));

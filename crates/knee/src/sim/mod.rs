@@ -54,16 +54,6 @@ pub enum SimError {
         crate::model::limits::MAX_OUTPUT_SAMPLES
     )]
     TooManySamples { samples: f64 },
-    /// The quadriceps force held from t = 0 (a host's input) exceeds the tension that holds
-    /// the initial flexion: the cable would have to push.
-    #[error(
-        "the quadriceps force of {extra_n} N held from t = 0 is more than the {needed_n:.1} N that hold the initial flexion: the solved pretension would be {pretension_n:.1} N, and a cable cannot push"
-    )]
-    CablePush {
-        extra_n: f64,
-        needed_n: f64,
-        pretension_n: f64,
-    },
     #[error("bad state: {message}")]
     BadState { message: String },
 }

@@ -82,21 +82,8 @@ pub fn prepare_under(lm: &LoadedModel, loads: &Loads) -> Result<Prepared, SimErr
     let rot = rot_z(-(f0 + (PATELLA_GUESS_25_FLEXION_DEG - f0) * w).to_radians());
     let flexion = knee.initial_flexion;
     let (mut system, guess) = KneeSystem::new(knee, flexion, (pos, rot));
-    let eq = equilibrium::solve(
-        &mut system,
-        &guess,
-        loads,
-        lm.model.solver.equilibrium_tolerance,
-        400,
-    )?;
-    let extra = loads.cable_extra_force[0];
-    if system.knee.solve_quadriceps_pretension && eq.quadriceps_pretension < 0.0 {
-        return Err(SimError::CablePush {
-            extra_n: extra,
-            needed_n: extra + eq.quadriceps_pretension,
-            pretension_n: eq.quadriceps_pretension,
-        });
-    }
+    let tol = lm.model.solver.equilibrium_tolerance;
+    let eq = equilibrium::solve(&mut system, &guess, loads, tol, 400)?;
     // Freeze the cables' reference lengths at the equilibrium: tension = T0 + k (L − L_init).
     let mut rep = ForceReport::default();
     system.wrenches(&eq.y, &Loads::default(), Some(&mut rep));
