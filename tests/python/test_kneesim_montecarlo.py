@@ -1,14 +1,13 @@
 """kneesim.montecarlo: the same samples and peaks as `kneesim montecarlo`, failed samples
 kept as rows, rank correlations with the physics' sign."""
 import csv
-import pathlib
 import subprocess
 
 import pytest
 
 import kneesim
+from conftest import kneesim_exe
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 # 10 ms at rest and 35 ms of impact: past the ACL strain peak (27.5 ms after impact start).
 SHORT = {"solver.t_end_s": 0.045}
 # Posterior ratios where the peak ACL strain still falls with the ratio (r = 0 ... 0.1); a
@@ -37,10 +36,7 @@ def test_rows_columns_and_failed_samples(study):
 
 
 def test_same_seed_same_samples_as_the_command_line(study, tmp_path):
-    kneesim_bin = ROOT / "target" / "debug" / "kneesim"
-    if not kneesim_bin.is_file():
-        pytest.skip("the CLI is not built (cargo build --workspace)")
-    args = [str(kneesim_bin), "montecarlo", "--samples", "6", "--seed", "4", "--lhs",
+    args = [str(kneesim_exe()), "montecarlo", "--samples", "6", "--seed", "4", "--lhs",
             "--out", str(tmp_path)]
     for k, v in SHORT.items():
         args += ["--set", f"{k}={v}"]
