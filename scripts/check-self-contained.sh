@@ -20,7 +20,8 @@ else
     -o -type f ! -path "./$self" -print0 > "$files"
 fi
 set +e
-hits=$(xargs -0 grep -nIE "$pattern" -- < "$files")
+# -d skip: a tracked symlink to a folder (python/kneesim/data/lenhart2015) is no file to read.
+hits=$(xargs -0 grep -d skip -nIE "$pattern" -- < "$files")
 rc=$?
 set -e
 if [ "$rc" -eq 0 ]; then

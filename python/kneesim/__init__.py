@@ -12,8 +12,7 @@ Every error is a `KneesimError` (subclasses `ModelError`, `SimulationError`, `St
 with the same message as the command line's. The knee runs without the GIL, so Python threads
 can run studies side by side. Distributed studies: `kneesim.dask` (needs dask.distributed).
 The meshes of the 3D view are found in `$KNEESIM_DATA_DIR`; when it is unset, importing
-kneesim sets it to the package's data (`kneesim/data`, or the repository's `data/` for the
-editable install of scripts/setup.sh).
+kneesim sets it to the package's data (`kneesim/data`: the meshes ship in the wheel).
 """
 from ._data import use_package_data as _use_package_data
 from ._native import KneesimError, ModelError, SimulationError, StudyError

@@ -7,14 +7,10 @@ VAR = "KNEESIM_DATA_DIR"
 
 
 def package_data():
-    """The package's own `data/` (an installed wheel that ships it), else the repository's
-    `data/` two levels up (the editable install: python/kneesim/ in the repository); the
-    first that holds `lenhart2015/`, or None."""
-    here = pathlib.Path(__file__).resolve().parent
-    for d in (here / "data", here.parents[1] / "data"):
-        if (d / "lenhart2015").is_dir():
-            return d
-    return None
+    """The package's `data/` when it holds `lenhart2015/` (the wheel ships the meshes there;
+    in the repository `python/kneesim/data/lenhart2015` links to `data/lenhart2015`), or None."""
+    d = pathlib.Path(__file__).resolve().parent / "data"
+    return d if (d / "lenhart2015").is_dir() else None
 
 
 def use_package_data():

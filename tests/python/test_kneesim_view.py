@@ -41,7 +41,9 @@ def test_the_data_folder_is_found_at_run_time(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "KNEESIM_DATA_DIR"}
     o = run_python("import os, kneesim; print(os.environ['KNEESIM_DATA_DIR'])", env)
     assert o.returncode == 0, o.stderr
-    assert pathlib.Path(o.stdout.strip()) == ROOT / "data"
+    data = pathlib.Path(o.stdout.strip())
+    assert data == ROOT / "python" / "kneesim" / "data"
+    assert (data / "lenhart2015" / "lenhart2015-R-tibia-bone.stl").is_file()
     # A variable set by the user wins; one without the meshes leaves the view out with a
     # warning that names it, and the rest of the folder is written.
     empty = tmp_path / "empty"
