@@ -84,23 +84,16 @@ def test_errors_are_kneesim_errors_with_the_key_named(tmp_path):
 
 
 def test_the_gil_is_released_while_the_knee_runs():
-    # A Python thread keeps counting while the knee runs in another: with the GIL held
-    # for the whole run it could not advance until the run ended.
-    ticks = []
-    done = threading.Event()
-
-    def count():
-        while not done.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
-
-    t = threading.Thread(target=count)
-    t.start()
-    start = time.perf_counter()
-    kneesim.simulate(t_end=SHORT)
-    end = time.perf_counter()
-    done.set()
-    t.join()
-    during = [x for x in ticks if start < x < end]
-    assert end - start > 0.02
-    assert len(during) >= 5, f"{len(during)} ticks in a {end - start:.3f} s run"
+    # The knee runs in a thread (six landings on one core); this thread keeps running Python
+    # meanwhile. With the GIL held for the native call it could not run a line until the
+    # call returned: its count would stay at the one or two loops before the call starts.
+    result = {}
+    knee = threading.Thread(target=lambda: result.update(report=kneesim.validate(jobs=1)[1]))
+    loops = 0
+    knee.start()
+    while knee.is_alive():
+        loops += 1
+        time.sleep(0.001)
+    knee.join()
+    assert result["report"]["bands_total"] == 11
+    assert loops >= 20, f"{loops} loops of Python ran beside the knee"
