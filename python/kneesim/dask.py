@@ -33,7 +33,7 @@ def connect(address=None, client=None, n_workers=None):
             yield c
         return
     with LocalCluster(
-        n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None
+        n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=":0"
     ) as cluster, Client(cluster) as c:
         yield c
 

@@ -24,7 +24,7 @@ def client():
     # One death of a task's worker is allowed; the second marks the sample failed.
     with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
         with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                      dashboard_address=None) as cluster:
+                                      dashboard_address=":0") as cluster:
             with distributed.Client(cluster) as c:
                 yield c
 
@@ -86,3 +86,10 @@ def test_a_sweep_on_the_cluster_equals_the_local_sweep(client):
     assert local["peak_acl_relative_strain_pct"].iloc[0] > local["peak_acl_relative_strain_pct"].iloc[-1]
     with pytest.raises(kneesim.StudyError, match="no values"):
         kd.sweep("loads.posterior_ratio", [], client=client)
+
+
+def test_without_a_client_a_local_cluster_is_started_and_closed():
+    values = [0.0, 0.1]
+    local, _ = kneesim.sweep("loads.posterior_ratio", values, set=SHORT)
+    remote, _ = kd.sweep("loads.posterior_ratio", values, set=SHORT, n_workers=1)
+    assert remote.equals(local)

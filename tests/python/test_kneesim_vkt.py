@@ -1,4 +1,6 @@
 """kneesim.vkt: the virtual knee tests from Python, as `kneesim test`."""
+import math
+
 import pytest
 
 import kneesim
@@ -34,3 +36,17 @@ def test_other_tests_run_and_bad_names_raise():
         kneesim.vkt.drawer(cut="ACLx", steps=2)
     with pytest.raises(kneesim.StudyError, match="only"):
         kneesim.vkt.drawer(only="both", steps=2)
+
+
+def test_internal_external_and_passive_flexion():
+    df, summary = kneesim.vkt.internal_external(torque=5, steps=2, only="intact")
+    assert df.attrs["units"]["load.internal_moment"] == "N.m"
+    end = df.groupby("branch")["knee.internal_rotation_change"].last()
+    # An internal torque turns the tibia internally, an external one externally.
+    assert end["internal"] > 0.0 > end["external"]
+    figures = summary["knees"][0]["figures"]
+    assert figures["internal_rotation_deg"] == pytest.approx(math.degrees(end["internal"]), abs=1e-3)
+    df, _ = kneesim.vkt.passive_flexion(start=0, end=30, steps=3, only="intact")
+    # The fixture sets the flexion: 0, 10, 20, 30 degrees.
+    assert df["fixture.flexion"].tolist() == pytest.approx([math.radians(a) for a in (0, 10, 20, 30)])
+    assert df["knee.flexion"].tolist() == pytest.approx(df["fixture.flexion"].tolist(), abs=1e-6)
