@@ -25,7 +25,9 @@ if ! "$venv/bin/python" -m pip --version >/dev/null 2>&1; then
   echo "setup: creating Python venv in $venv"
   python3 -m venv --clear "$venv"
 fi
-if ! "$venv/bin/python" -c "import fmpy, numpy, pytest, pandas, matplotlib, distributed, nbclient, nbformat, ipykernel" 2>/dev/null \
+# Present is enough (find_spec does not import them: a second run stays fast).
+if ! "$venv/bin/python" -c "import importlib.util as u, sys; sys.exit(any(u.find_spec(m) is None for m in sys.argv[1:]))" \
+  fmpy numpy pytest pandas matplotlib distributed nbclient nbformat ipykernel 2>/dev/null \
   || [ ! -x "$venv/bin/maturin" ]; then
   echo "setup: installing ${PY_PACKAGES[*]} into $venv"
   "$venv/bin/python" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
