@@ -1,9 +1,11 @@
 """kneesim.validate and kneesim.sweep: the library's study reports as DataFrames and dicts,
 the same runs as kneesim.simulate, errors as StudyError with the command line's words."""
+import subprocess
 
 import pytest
 
 import kneesim
+from conftest import kneesim_exe
 
 # 10 ms at rest and 35 ms of impact: past the ACL strain peak (27.5 ms after impact start).
 SHORT = {"solver.t_end_s": 0.045}
@@ -68,3 +70,19 @@ def test_sweep_and_validate_errors_are_study_errors():
         kneesim.sweep("loads.posterior_ratio", [])
     with pytest.raises(kneesim.ModelError, match="no key `stifness`"):
         kneesim.validate(set={"ligaments.ACLa.stifness": 1.0})
+
+
+@pytest.mark.parametrize("call, args", [
+    (lambda: kneesim.simulate(set={"ligaments.ACLa.stifness_n_per_mm": 1}),
+     ["simulate", "--set", "ligaments.ACLa.stifness_n_per_mm=1"]),
+    (lambda: kneesim.sweep("ligaments.ACLa.stiffness_n_per_mm", [-5]),
+     ["sweep", "--param", "ligaments.ACLa.stiffness_n_per_mm=-5"]),
+])
+def test_errors_have_the_command_lines_words(call, args, tmp_path):
+    with pytest.raises(kneesim.KneesimError) as e:
+        call()
+    o = subprocess.run([str(kneesim_exe()), *args, "--out", str(tmp_path)], capture_output=True,
+                       text=True)
+    assert o.returncode != 0
+    # The CLI names its flag in front ("--set ...", "--param sweep: ..."); the rest is the same.
+    assert o.stderr.strip().endswith(str(e.value)), (o.stderr, str(e.value))
