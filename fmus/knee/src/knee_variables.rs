@@ -40,6 +40,14 @@ pub struct KneeVrs {
 pub const BUILTIN_PROFILE: &str = "loads.use_builtin_impact_profile";
 
 const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+/// Declared range of `initial.flexion`, degrees: the flexions around the paper's 25° whose
+/// pre-impact equilibrium the built-in start (the Lenhart 25° patella pose, interpolated to
+/// the flexion) solves, checked every half degree by fmus/knee/tests/initial_flexion.rs.
+/// Measured outside it (every degree over 15-35°, every 4.9° over 0-120°): no equilibrium
+/// at 11.5°, 16.4°, 18°, 30-55°, 65° and most flexions beyond; a continuation from 25° in
+/// 2.5° steps does not help (Newton then crawls in a soft patella mode at a residual of
+/// 6e-3 instead of 1e-7).
+const INITIAL_FLEXION_RANGE_DEG: (f64, f64) = (20.0, 29.0);
 
 /// Build the table from the built-in model (start values) and the session's channels.
 pub fn build() -> (VariableTable, KneeVrs) {
@@ -162,8 +170,9 @@ pub fn build() -> (VariableTable, KneeVrs) {
     let n_inputs = v.len();
     let mut knee_params = Vec::new();
     for (i, (name, unit, desc, start, apply)) in params.into_iter().enumerate() {
-        let bounded = if unit == "rad" {
-            (Some(-1.0), Some(2.0))
+        let bounded = if name == "initial.flexion" {
+            let (lo, hi) = INITIAL_FLEXION_RANGE_DEG;
+            (Some(lo / DEG_PER_RAD), Some(hi / DEG_PER_RAD))
         } else if name.ends_with("reference_strain") {
             (Some(-0.5), Some(0.5))
         } else {
