@@ -1,4 +1,5 @@
-//! Static equilibrium before impact: Newton's method (faer LU) on the 13 generalized forces
+//! Static equilibrium before impact: damped Newton (Levenberg-Marquardt, forward-difference
+//! Jacobian, faer LU) on the 13 generalized forces
 //! at rest, plus, when the model asks for it, the quadriceps pretension as a 14th unknown
 //! held by the condition "knee flexion = initial flexion".
 use nalgebra::{Matrix3, Vector3};
@@ -144,6 +145,7 @@ pub fn solve(
         max_tries: 30,
         step_limits: &limits,
         fd_steps: &fd_steps,
+        differences: lm::Differences::Forward,
         stall: None,
     };
     let debug = std::env::var_os("KNEESIM_DEBUG_EQ").is_some();

@@ -4,7 +4,7 @@
 //! iterates accepted below `stall_tolerance`).
 use super::VktError;
 use crate::physics::levenberg_marquardt::{
-    self as lm, LmFailure, LmIterate, LmSettings, Stall, max_norm,
+    self as lm, Differences, LmFailure, LmIterate, LmSettings, Stall, max_norm,
 };
 
 /// Options of one solve.
@@ -51,6 +51,7 @@ where
         max_tries: 40,
         step_limits: &opts.step_limits,
         fd_steps: &opts.fd_steps,
+        differences: Differences::Central,
         stall: Some(Stall {
             tolerance: opts.stall_tolerance,
             iterations: opts.stall_iterations,
