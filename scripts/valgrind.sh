@@ -5,15 +5,21 @@
 #     truncated state refused, a discarded step and the state set back;
 #  2. `kneesim fmu run` (the host) runs KneeLanding.fmu over its default experiment.
 # Each must report 0 errors and 0 bytes definitely lost. Not part of the suite (a few
-# minutes under valgrind). Usage: ./scripts/valgrind.sh [OUT_DIR]
+# minutes under valgrind). Usage: ./scripts/valgrind.sh [OUT_DIR]; KNEESIM_PROFILE=debug uses
+# the debug build (already there after the test suite) instead of building release.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 command -v valgrind > /dev/null || { echo "valgrind is missing: apt-get install valgrind" >&2; exit 2; }
 out="${1:-$root/target/valgrind}"
 mkdir -p "$out"
-cargo build --release --quiet -p kneesim-cli -p kneesim-fmu-knee
-kneesim="$root/target/release/kneesim"
+profile="${KNEESIM_PROFILE:-release}"
+if [ "$profile" = release ]; then
+  cargo build --release --quiet -p kneesim-cli -p kneesim-fmu-knee
+else
+  cargo build --quiet -p kneesim-cli -p kneesim-fmu-knee -p kneesim-fmu-muscle
+fi
+kneesim="$root/target/$profile/kneesim"
 "$kneesim" fmu export -o "$out/KneeLanding.fmu"
 rm -rf "$out/unzipped"
 mkdir -p "$out/unzipped"
