@@ -11,6 +11,7 @@
 mod docs_html;
 pub mod entry_c;
 mod export_macro;
+mod guid;
 mod instance;
 mod instance_state;
 mod instance_values;
@@ -23,6 +24,7 @@ pub mod variables;
 pub use crate::abi::Status;
 pub use crate::phase::Phase;
 pub use docs_html::documentation_html;
+pub use guid::guid;
 pub use instance::{Instance, TIME_TOLERANCE};
 pub use instance_state::FmuState;
 pub use log::LogSink;
@@ -30,6 +32,6 @@ pub use model::{
     DefaultExperiment, Experiment, Fmi2Model, InstanceContext, Log, LogLevel, ModelInfo, StepError,
     Values,
 };
-pub use model_description_xml::{guid, model_description_xml};
+pub use model_description_xml::model_description_xml;
 pub use package::{FmuContents, PackageError, model_files, package_c, read_library, write_fmu};
 pub use variables::{Kind, Variable, VariableTable};

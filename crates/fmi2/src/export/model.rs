@@ -20,39 +20,9 @@ pub struct ModelInfo {
     /// `canInterpolateInputs`: the model uses the first input derivatives of
     /// fmi2SetRealInputDerivatives ([`Values::derivatives`]) over a step.
     pub can_interpolate_inputs: bool,
-    /// Derived from everything above (see [`super::model_description_xml::guid`]): it
+    /// Derived from everything above (see [`super::guid`]): it
     /// changes exactly when the modelDescription does.
     pub guid: String,
-}
-
-impl ModelInfo {
-    /// Describe a model; the GUID is computed from the description.
-    pub fn new(
-        model_name: &'static str,
-        description: &'static str,
-        variables: VariableTable,
-        default_experiment: DefaultExperiment,
-        extra_log_categories: &'static [(&'static str, &'static str)],
-    ) -> Self {
-        let mut info = ModelInfo {
-            model_name,
-            description,
-            variables,
-            default_experiment,
-            extra_log_categories,
-            can_interpolate_inputs: false,
-            guid: String::new(),
-        };
-        info.guid = super::model_description_xml::guid(&info);
-        info
-    }
-
-    /// Declare `canInterpolateInputs="true"` (the model reads [`Values::derivatives`]).
-    pub fn with_input_derivatives(mut self) -> Self {
-        self.can_interpolate_inputs = true;
-        self.guid = super::model_description_xml::guid(&self);
-        self
-    }
 }
 
 /// `<DefaultExperiment>`.

@@ -21,29 +21,8 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
     render(info, &info.guid)
 }
 
-/// The GUID of `info`: a 128-bit FNV-1a hash of its modelDescription rendered without GUID.
-pub fn guid(info: &ModelInfo) -> String {
-    let text = render(info, "");
-    let a = fnv1a64(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv1a64(text.as_bytes(), 0x6c62_272e_07bb_0142);
-    let h = format!("{a:016x}{b:016x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
-}
-
-fn fnv1a64(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
-fn render(info: &ModelInfo, guid: &str) -> String {
+/// The text of the modelDescription of `info` with `guid` in its `guid` attribute.
+pub(super) fn render(info: &ModelInfo, guid: &str) -> String {
     let mut s = String::with_capacity(64 * 1024);
     let de = &info.default_experiment;
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
