@@ -6,7 +6,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::model::LoadedModel;
 use kneesim::physics::Loads;
-use kneesim::physics::state::{N_STATE, SD};
+use kneesim::physics::state::{Block, N_STATE};
 use kneesim::sim::{EquilibriumCache, jacobian, prepare, run_landing, run_landing_with};
 use kneesim::study::paper::POSTERIOR_RATIOS;
 use rayon::prelude::*;
@@ -63,7 +63,7 @@ fn landing(c: &mut Criterion) {
     });
     let p = prepare(&lm).unwrap();
     let mut y = p.y0.clone();
-    y[SD] = -0.1;
+    y[Block::SlideRate.at()] = -0.1;
     let yp = vec![0.0; N_STATE];
     let mut res = vec![0.0; N_STATE];
     let loads = Loads {

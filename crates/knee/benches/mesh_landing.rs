@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::model::LoadedModel;
 use kneesim::physics::Loads;
-use kneesim::physics::state::{N_STATE, S, SD};
+use kneesim::physics::state::{Block, N_STATE};
 use kneesim::sim::{prepare, run_landing};
 use std::hint::black_box;
 use std::path::Path;
@@ -29,7 +29,7 @@ fn mesh_landing(c: &mut Criterion) {
     });
     let p = prepare(&lm).unwrap();
     let mut y = p.y0.clone();
-    y[SD] = -0.1;
+    y[Block::SlideRate.at()] = -0.1;
     let yp = vec![0.0; N_STATE];
     let mut res = vec![0.0; N_STATE];
     let loads = Loads {
@@ -39,7 +39,7 @@ fn mesh_landing(c: &mut Criterion) {
     // Alternate two slide positions 1 nm apart so that no evaluation repeats the last pose
     // (a repeat is answered from the contact's memo).
     let mut y2 = y.clone();
-    y2[S] += 1e-9;
+    y2[Block::Slide.at()] += 1e-9;
     let mut flip = false;
     g.bench_function("residual", |b| {
         b.iter(|| {

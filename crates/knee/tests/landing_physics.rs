@@ -5,7 +5,7 @@ use kneesim::model::LoadedModel;
 use kneesim::physics::Loads;
 use kneesim::physics::energy::{kinetic, potential};
 use kneesim::physics::equilibrium::flexion;
-use kneesim::physics::state::{N_POS, N_STATE, N_VEL, SD};
+use kneesim::physics::state::{Block, N_POS, N_STATE, N_VEL};
 use kneesim::sim::{Inputs, LandingProblem, LoadSource, jacobian, prepare};
 
 #[test]
@@ -56,7 +56,7 @@ fn mass_matrix_is_symmetric_positive_definite_and_matches_the_residual() {
     }
     // ∂F/∂y' of the residual by differences equals M (the residual is linear in y').
     let mut y = p.y0.clone();
-    y[SD] = 0.1; // a moving state, so velocity terms are present
+    y[Block::SlideRate.at()] = 0.1; // a moving state, so velocity terms are present
     let (mut r0, mut r1) = (vec![0.0; N_STATE], vec![0.0; N_STATE]);
     let yp0 = vec![0.0; N_STATE];
     p.system.residual(&y, &yp0, &Loads::default(), &mut r0);
@@ -161,7 +161,7 @@ fn energy_is_conserved_in_a_free_vibration_without_damping() {
     let sys = p.system.clone();
     // Knock the slide downward at 0.1 m/s and let the leg ring, no external load.
     let mut y0 = p.y0.clone();
-    y0[SD] = -0.1;
+    y0[Block::SlideRate.at()] = -0.1;
     let loads = LoadSource::Held {
         value: Inputs::default(),
         slope: Inputs::default(),

@@ -6,7 +6,7 @@ use super::forces::{ForceContext, ForceReport, Wrenches, evaluate};
 use super::frames::{matrix_quat, quat_rate, rot_z};
 use super::knee::{Inertia, KneeModel};
 use super::loads::Loads;
-use super::state::*;
+use super::state::{Block, Bodies, N_STATE, N_VEL, RigFrame};
 
 /// The knee in its rig, ready to evaluate the residual.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,10 +60,6 @@ fn add_block(m: &mut [[f64; N_VEL]; N_VEL], r: usize, c: usize, a: &Matrix3<f64>
     }
 }
 
-fn v3(y: &[f64], i: usize) -> Vector3<f64> {
-    Vector3::new(y[i], y[i + 1], y[i + 2])
-}
-
 impl KneeSystem {
     /// Places the rig around the knee at `flexion` (rad): femur and tibia turned about z so that
     /// both spherical joints lie on one vertical line, patella at `patella` (femur frame
@@ -83,11 +79,11 @@ impl KneeSystem {
             ankle: rt * knee.ankle,
         };
         let mut y = vec![0.0; N_STATE];
-        y[QF..QF + 4].copy_from_slice(&matrix_quat(&rf));
-        y[QT..QT + 4].copy_from_slice(&matrix_quat(&rt));
+        y[Block::FemurQuat.range()].copy_from_slice(&matrix_quat(&rf));
+        y[Block::TibiaQuat.range()].copy_from_slice(&matrix_quat(&rt));
         let pp = rf * patella.0;
-        y[PP..PP + 3].copy_from_slice(pp.as_slice());
-        y[QP..QP + 4].copy_from_slice(&matrix_quat(&(rf * patella.1)));
+        y[Block::PatellaPos.range()].copy_from_slice(pp.as_slice());
+        y[Block::PatellaQuat.range()].copy_from_slice(&matrix_quat(&(rf * patella.1)));
         let q0 = knee.cables[0].pretension;
         (
             KneeSystem {
@@ -138,23 +134,29 @@ impl KneeSystem {
         let bd = self.bodies(y);
         let w = self.wrenches_on(&bd, loads, None);
         // Kinematics.
-        res[S] = yp[S] - y[SD];
-        for (q, om) in [(QF, WF), (QT, WT), (QP, WP)] {
-            let rate = quat_rate(&y[q..q + 4], &v3(y, om));
-            for j in 0..4 {
-                res[q + j] = yp[q + j] - rate[j];
+        let (s, sd) = (Block::Slide.at(), Block::SlideRate.at());
+        res[s] = yp[s] - y[sd];
+        for (q, om) in [
+            (Block::FemurQuat, Block::FemurOmega),
+            (Block::TibiaQuat, Block::TibiaOmega),
+            (Block::PatellaQuat, Block::PatellaOmega),
+        ] {
+            let rate = quat_rate(&y[q.range()], &om.vector(y));
+            for (j, i) in q.range().enumerate() {
+                res[i] = yp[i] - rate[j];
             }
         }
+        let (pp, vp) = (Block::PatellaPos.at(), Block::PatellaVel.at());
         for j in 0..3 {
-            res[PP + j] = yp[PP + j] - y[VP + j];
+            res[pp + j] = yp[pp + j] - y[vp + j];
         }
         // Femur on the slide: reference point = upper spherical joint.
         let cf = k.femur.com - k.hip;
-        let (wf, wfd) = (v3(y, WF), v3(yp, WF));
-        let a_hip = Vector3::y() * yp[SD];
+        let (wf, wfd) = (Block::FemurOmega.vector(y), Block::FemurOmega.vector(yp));
+        let a_hip = Vector3::y() * yp[sd];
         let arel = com_relative_acceleration(&cf, &bd.femur.rot, &wf, &wfd);
-        res[SD] =
-            (k.femur.mass + k.carriage_mass) * yp[SD] + k.femur.mass * arel.y - w.femur_force.y;
+        res[sd] =
+            (k.femur.mass + k.carriage_mass) * yp[sd] + k.femur.mass * arel.y - w.femur_force.y;
         let r = rotation_row(
             &k.femur,
             &cf,
@@ -164,25 +166,29 @@ impl KneeSystem {
             &a_hip,
             &w.femur_moment,
         );
-        res[WF..WF + 3].copy_from_slice(r.as_slice());
+        res[Block::FemurOmega.range()].copy_from_slice(r.as_slice());
         // Tibia about the fixed lower spherical joint.
         let ct = k.tibia.com - k.ankle;
         let r = rotation_row(
             &k.tibia,
             &ct,
             &bd.tibia.rot,
-            &v3(y, WT),
-            &v3(yp, WT),
+            &Block::TibiaOmega.vector(y),
+            &Block::TibiaOmega.vector(yp),
             &Vector3::zeros(),
             &w.tibia_moment,
         );
-        res[WT..WT + 3].copy_from_slice(r.as_slice());
+        res[Block::TibiaOmega.range()].copy_from_slice(r.as_slice());
         // Patella, free: reference point = its origin.
         let cp = k.patella.com;
-        let (wp, wpd, ap) = (v3(y, WP), v3(yp, WP), v3(yp, VP));
+        let (wp, wpd) = (
+            Block::PatellaOmega.vector(y),
+            Block::PatellaOmega.vector(yp),
+        );
+        let ap = Block::PatellaVel.vector(yp);
         let t = (ap + com_relative_acceleration(&cp, &bd.patella.rot, &wp, &wpd)) * k.patella.mass
             - w.patella_force;
-        res[VP..VP + 3].copy_from_slice(t.as_slice());
+        res[Block::PatellaVel.range()].copy_from_slice(t.as_slice());
         let r = rotation_row(
             &k.patella,
             &cp,
@@ -192,7 +198,7 @@ impl KneeSystem {
             &ap,
             &w.patella_moment,
         );
-        res[WP..WP + 3].copy_from_slice(r.as_slice());
+        res[Block::PatellaOmega.range()].copy_from_slice(r.as_slice());
     }
 
     /// The mass matrix M(q) of the 13 Newton-Euler rows with respect to the speed derivatives
@@ -201,28 +207,34 @@ impl KneeSystem {
         let k = &self.knee;
         let bd = self.bodies(y);
         let mut m = [[0.0; N_VEL]; N_VEL];
-        // Femur on the slide (row/col 0: ṡ, 1..4: ω_f).
+        let s = Block::SlideRate.speed_row();
+        let (f, t) = (Block::FemurOmega.speed_row(), Block::TibiaOmega.speed_row());
+        let (v, p) = (
+            Block::PatellaVel.speed_row(),
+            Block::PatellaOmega.speed_row(),
+        );
+        // Femur on the slide.
         let cf = k.femur.com - k.hip;
         let coupling = cf.cross(&(bd.femur.rot.transpose() * Vector3::y())) * k.femur.mass;
-        m[0][0] = k.femur.mass + k.carriage_mass;
+        m[s][s] = k.femur.mass + k.carriage_mass;
         for i in 0..3 {
-            m[0][1 + i] = coupling[i];
-            m[1 + i][0] = coupling[i];
+            m[s][f + i] = coupling[i];
+            m[f + i][s] = coupling[i];
         }
-        add_block(&mut m, 1, 1, &inertia_about(&k.femur, &cf));
-        // Tibia about the ankle (4..7).
+        add_block(&mut m, f, f, &inertia_about(&k.femur, &cf));
+        // Tibia about the ankle.
         add_block(
             &mut m,
-            4,
-            4,
+            t,
+            t,
             &inertia_about(&k.tibia, &(k.tibia.com - k.ankle)),
         );
-        // Patella (7..10: v_p, 10..13: ω_p).
+        // Patella.
         let (cp, rp, mp) = (k.patella.com, bd.patella.rot, k.patella.mass);
-        add_block(&mut m, 7, 7, &(Matrix3::identity() * mp));
-        add_block(&mut m, 7, 10, &(-rp * cp.cross_matrix() * mp));
-        add_block(&mut m, 10, 7, &(cp.cross_matrix() * rp.transpose() * mp));
-        add_block(&mut m, 10, 10, &inertia_about(&k.patella, &cp));
+        add_block(&mut m, v, v, &(Matrix3::identity() * mp));
+        add_block(&mut m, v, p, &(-rp * cp.cross_matrix() * mp));
+        add_block(&mut m, p, v, &(cp.cross_matrix() * rp.transpose() * mp));
+        add_block(&mut m, p, p, &inertia_about(&k.patella, &cp));
         m
     }
 

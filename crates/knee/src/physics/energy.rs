@@ -4,7 +4,7 @@
 use super::dynamics::KneeSystem;
 use super::forces::{pf_geometry, tf_geometry};
 use super::knee::Inertia;
-use super::state::{BodyState, S, SD};
+use super::state::{Block, BodyState};
 use super::strands::StrandLaw;
 
 fn body_kinetic(b: &BodyState, i: &Inertia) -> f64 {
@@ -18,10 +18,11 @@ fn body_kinetic(b: &BodyState, i: &Inertia) -> f64 {
 pub fn kinetic(sys: &KneeSystem, y: &[f64]) -> f64 {
     let b = sys.bodies(y);
     let k = &sys.knee;
+    let sd = y[Block::SlideRate.at()];
     body_kinetic(&b.femur, &k.femur)
         + body_kinetic(&b.tibia, &k.tibia)
         + body_kinetic(&b.patella, &k.patella)
-        + 0.5 * k.carriage_mass * y[SD] * y[SD]
+        + 0.5 * k.carriage_mass * sd * sd
 }
 
 /// ∫ F dl of the elastic ligament law from the slack length to `l` (Simpson, 64 panels).
@@ -54,7 +55,7 @@ pub fn potential(sys: &KneeSystem, y: &[f64]) -> f64 {
     ] {
         e += i.mass * g * body.point(&i.com).y;
     }
-    e += k.carriage_mass * g * y[S];
+    e += k.carriage_mass * g * y[Block::Slide.at()];
     for l in &k.ligaments {
         for s in &l.strands {
             let p1 = b.get(l.origin_body).point(&s.origin);

@@ -6,9 +6,9 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::dynamics::KneeSystem;
 use super::frames::{exp_map, grood_suntay, matrix_quat, quat_matrix};
-use super::levenberg_marquardt::{self as lm, LmFailure, LmIterate, LmSettings, max_norm};
+use super::levenberg_marquardt::{self, LmFailure, LmIterate, LmSettings, max_norm};
 use super::loads::Loads;
-use super::state::*;
+use super::state::{Block, N_POS, N_STATE, N_VEL};
 
 /// Why the equilibrium was not found.
 #[derive(Debug, Clone, thiserror::Error, PartialEq)]
@@ -40,8 +40,17 @@ pub struct Equilibrium {
     pub iterations: usize,
 }
 
+/// The unknowns x: a displacement from the guess laid out like the speeds (the slide step,
+/// the rotation vectors of femur and tibia, the patella step and its rotation vector; see
+/// [`Block::speed_row`]), then, when it is solved for, the quadriceps pretension.
+const PRETENSION: usize = N_VEL;
+
+/// The equations: the N_VEL generalized forces at rest (in the order of the speeds), then,
+/// with the pretension, the flexion condition.
+const FLEXION_CONDITION: usize = N_VEL;
+
 /// Names of the equilibrium equations, for messages.
-pub const EQUATION_NAMES: [&str; 14] = [
+pub const EQUATION_NAMES: [&str; N_VEL + 1] = [
     "femur slide force",
     "femur moment x",
     "femur moment y",
@@ -63,18 +72,20 @@ const FLEXION_WEIGHT: f64 = 1000.0;
 
 fn apply(y0: &[f64], x: &[f64]) -> Vec<f64> {
     let mut y = y0.to_vec();
-    y[S] += x[0];
-    let rot = |q: usize, i: usize, y: &mut Vec<f64>| {
+    y[Block::Slide.at()] += x[Block::SlideRate.speed_row()];
+    let rot = |q: Block, w: Block, y: &mut Vec<f64>| {
+        let i = w.speed_row();
         let r: Matrix3<f64> =
-            exp_map(&Vector3::new(x[i], x[i + 1], x[i + 2])) * quat_matrix(&y0[q..q + 4]);
-        y[q..q + 4].copy_from_slice(&matrix_quat(&r));
+            exp_map(&Vector3::new(x[i], x[i + 1], x[i + 2])) * quat_matrix(&y0[q.range()]);
+        y[q.range()].copy_from_slice(&matrix_quat(&r));
     };
-    rot(QF, 1, &mut y);
-    rot(QT, 4, &mut y);
+    rot(Block::FemurQuat, Block::FemurOmega, &mut y);
+    rot(Block::TibiaQuat, Block::TibiaOmega, &mut y);
+    let (pp, vp) = (Block::PatellaPos.at(), Block::PatellaVel.speed_row());
     for j in 0..3 {
-        y[PP + j] += x[7 + j];
+        y[pp + j] += x[vp + j];
     }
-    rot(QP, 10, &mut y);
+    rot(Block::PatellaQuat, Block::PatellaOmega, &mut y);
     for v in &mut y[N_POS..] {
         *v = 0.0;
     }
@@ -92,7 +103,7 @@ pub fn flexion(sys: &KneeSystem, y: &[f64]) -> f64 {
     .flexion
 }
 
-/// Generalized forces at rest (13), plus the flexion condition when `solve_t` (weighted).
+/// Generalized forces at rest (N_VEL), plus the flexion condition when `solve_t` (weighted).
 fn equations(
     sys: &mut KneeSystem,
     y0: &[f64],
@@ -102,7 +113,7 @@ fn equations(
     out: &mut Vec<f64>,
 ) {
     if solve_t {
-        sys.quadriceps_pretension = x[13];
+        sys.quadriceps_pretension = x[PRETENSION];
     }
     let y = apply(y0, x);
     let mut res = vec![0.0; N_STATE];
@@ -125,27 +136,27 @@ pub fn solve(
     max_iter: usize,
 ) -> Result<Equilibrium, EquilibriumError> {
     let solve_t = sys.knee.solve_quadriceps_pretension;
-    let n = if solve_t { 14 } else { 13 };
+    let n = if solve_t { N_VEL + 1 } else { N_VEL };
     let mut x = vec![0.0; n];
+    // Largest step per iteration: 0.05 rad, 2 mm, 200 N; finite-difference steps 1e-7
+    // (rad, m) and 1e-3 N.
+    let mut limits = vec![0.05; n];
+    limits[Block::SlideRate.speed_row()] = 2e-3;
+    let patella_step = Block::PatellaVel.speed_row();
+    limits[patella_step..patella_step + 3].fill(2e-3);
+    let mut fd_steps = vec![1e-7; n];
     if solve_t {
-        x[13] = sys.quadriceps_pretension;
+        x[PRETENSION] = sys.quadriceps_pretension;
+        limits[PRETENSION] = 200.0;
+        fd_steps[PRETENSION] = 1e-3;
     }
-    // Largest step per iteration: 2 mm, 0.05 rad, 200 N.
-    let limits: Vec<f64> = (0..n)
-        .map(|i| match i {
-            0 | 7..=9 => 2e-3,
-            13 => 200.0,
-            _ => 0.05,
-        })
-        .collect();
-    let fd_steps: Vec<f64> = (0..n).map(|j| if j == 13 { 1e-3 } else { 1e-7 }).collect();
     let settings = LmSettings {
         tolerance: tol,
         max_iterations: max_iter,
         max_tries: 30,
         step_limits: &limits,
         fd_steps: &fd_steps,
-        differences: lm::Differences::Forward,
+        differences: levenberg_marquardt::Differences::Forward,
         stall: None,
     };
     let debug = std::env::var_os("KNEESIM_DEBUG_EQ").is_some();
@@ -163,16 +174,16 @@ pub fn solve(
         }
     };
     let f = |x: &[f64], out: &mut Vec<f64>| equations(sys, y0, x, solve_t, loads, out);
-    let x = match lm::solve(f, x, &settings, trace) {
+    let x = match levenberg_marquardt::solve(f, x, &settings, trace) {
         Ok(sol) => {
             let e = sol.residual;
             let y = apply(y0, &sol.x);
             let fe = if solve_t {
-                e[13] / FLEXION_WEIGHT
+                e[FLEXION_CONDITION] / FLEXION_WEIGHT
             } else {
                 flexion(sys, &y) - sys.knee.initial_flexion
             };
-            let rn = max_norm(&e[..13]).0;
+            let rn = max_norm(&e[..N_VEL]).0;
             return Ok(Equilibrium {
                 y,
                 quadriceps_pretension: sys.quadriceps_pretension,

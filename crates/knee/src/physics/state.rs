@@ -5,6 +5,8 @@
 //! quaternions [w, x, y, z], p_p the patella origin in the world, ω_* body-frame angular
 //! velocities, v_p the patella origin velocity in the world. The world frame: y vertical up,
 //! x anterior, z lateral, origin at the initial knee.
+use std::ops::Range;
+
 use nalgebra::{Matrix3, Vector3};
 
 use super::frames::quat_matrix;
@@ -14,40 +16,119 @@ pub const N_POS: usize = 16;
 pub const N_VEL: usize = 13;
 pub const N_STATE: usize = N_POS + N_VEL;
 
-pub const S: usize = 0;
-pub const QF: usize = 1;
-pub const QT: usize = 5;
-pub const PP: usize = 9;
-pub const QP: usize = 12;
-pub const SD: usize = 16;
-pub const WF: usize = 17;
-pub const WT: usize = 20;
-pub const VP: usize = 23;
-pub const WP: usize = 26;
+/// One named block of the state vector y (see the module documentation for the layout).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Block {
+    /// s, the vertical slide displacement of the upper spherical joint (1 entry).
+    Slide,
+    /// q_f, world-from-femur unit quaternion [w, x, y, z].
+    FemurQuat,
+    /// q_t, world-from-tibia unit quaternion.
+    TibiaQuat,
+    /// p_p, the patella origin in the world (3).
+    PatellaPos,
+    /// q_p, world-from-patella unit quaternion.
+    PatellaQuat,
+    /// ṡ, the slide velocity (1).
+    SlideRate,
+    /// ω_f, femur angular velocity, body frame (3).
+    FemurOmega,
+    /// ω_t, tibia angular velocity, body frame (3).
+    TibiaOmega,
+    /// v_p, patella origin velocity, world frame (3).
+    PatellaVel,
+    /// ω_p, patella angular velocity, body frame (3).
+    PatellaOmega,
+}
+
+impl Block {
+    /// Every block, in state order.
+    pub const ALL: [Block; 10] = [
+        Block::Slide,
+        Block::FemurQuat,
+        Block::TibiaQuat,
+        Block::PatellaPos,
+        Block::PatellaQuat,
+        Block::SlideRate,
+        Block::FemurOmega,
+        Block::TibiaOmega,
+        Block::PatellaVel,
+        Block::PatellaOmega,
+    ];
+
+    /// Index of the block's first entry in y.
+    pub const fn at(self) -> usize {
+        match self {
+            Block::Slide => 0,
+            Block::FemurQuat => 1,
+            Block::TibiaQuat => 5,
+            Block::PatellaPos => 9,
+            Block::PatellaQuat => 12,
+            Block::SlideRate => N_POS,
+            Block::FemurOmega => N_POS + 1,
+            Block::TibiaOmega => N_POS + 4,
+            Block::PatellaVel => N_POS + 7,
+            Block::PatellaOmega => N_POS + 10,
+        }
+    }
+
+    /// Number of entries.
+    pub const fn size(self) -> usize {
+        match self {
+            Block::Slide | Block::SlideRate => 1,
+            Block::FemurQuat | Block::TibiaQuat | Block::PatellaQuat => 4,
+            _ => 3,
+        }
+    }
+
+    /// Index range of the block in y.
+    pub const fn range(self) -> Range<usize> {
+        self.at()..self.at() + self.size()
+    }
+
+    /// Index of the block's first entry among the N_VEL speeds (the rows of the mass matrix
+    /// and the Newton-Euler equations); only for the speed blocks.
+    pub const fn speed_row(self) -> usize {
+        self.at() - N_POS
+    }
+
+    /// The three entries of a 3-vector block.
+    pub fn vector(self, y: &[f64]) -> Vector3<f64> {
+        let i = self.at();
+        Vector3::new(y[i], y[i + 1], y[i + 2])
+    }
+}
 
 /// The name of entry `i` of y, in plain words (for solver messages), e.g. "tibia quaternion
 /// x (q_t[1])" or "patella velocity z (v_p[2])".
 pub fn component_name(i: usize) -> String {
-    const GROUPS: [(usize, &str, &str, &[&str]); 10] = [
-        (S, "slide position", "s", &[""]),
-        (QF, "femur quaternion", "q_f", &["w", "x", "y", "z"]),
-        (QT, "tibia quaternion", "q_t", &["w", "x", "y", "z"]),
-        (PP, "patella position", "p_p", &["x", "y", "z"]),
-        (QP, "patella quaternion", "q_p", &["w", "x", "y", "z"]),
-        (SD, "slide speed", "s'", &[""]),
-        (WF, "femur angular velocity", "w_f", &["x", "y", "z"]),
-        (WT, "tibia angular velocity", "w_t", &["x", "y", "z"]),
-        (VP, "patella velocity", "v_p", &["x", "y", "z"]),
-        (WP, "patella angular velocity", "w_p", &["x", "y", "z"]),
-    ];
-    GROUPS
+    const QUAT: &[&str] = &["w", "x", "y", "z"];
+    const XYZ: &[&str] = &["x", "y", "z"];
+    let words = |b: Block| -> (&str, &str, &[&str]) {
+        match b {
+            Block::Slide => ("slide position", "s", &[""]),
+            Block::FemurQuat => ("femur quaternion", "q_f", QUAT),
+            Block::TibiaQuat => ("tibia quaternion", "q_t", QUAT),
+            Block::PatellaPos => ("patella position", "p_p", XYZ),
+            Block::PatellaQuat => ("patella quaternion", "q_p", QUAT),
+            Block::SlideRate => ("slide speed", "s'", &[""]),
+            Block::FemurOmega => ("femur angular velocity", "w_f", XYZ),
+            Block::TibiaOmega => ("tibia angular velocity", "w_t", XYZ),
+            Block::PatellaVel => ("patella velocity", "v_p", XYZ),
+            Block::PatellaOmega => ("patella angular velocity", "w_p", XYZ),
+        }
+    };
+    Block::ALL
         .iter()
-        .find(|(start, .., axes)| (*start..start + axes.len()).contains(&i))
+        .find(|b| b.range().contains(&i))
         .map_or_else(
             || format!("unknown {i} (the state has {N_STATE})"),
-            |(start, what, sym, axes)| match axes[i - start] {
-                "" => format!("{what} ({sym})"),
-                axis => format!("{what} {axis} ({sym}[{}])", i - start),
+            |&b| {
+                let (what, sym, axes) = words(b);
+                match axes[i - b.at()] {
+                    "" => format!("{what} ({sym})"),
+                    axis => format!("{what} {axis} ({sym}[{}])", i - b.at()),
+                }
             },
         )
 }
@@ -101,21 +182,21 @@ impl Bodies {
         hip_body: &Vector3<f64>,
         ankle_body: &Vector3<f64>,
     ) -> Self {
-        let rf = quat_matrix(&y[QF..QF + 4]);
-        let rt = quat_matrix(&y[QT..QT + 4]);
-        let rp = quat_matrix(&y[QP..QP + 4]);
-        let hip = rig.hip0 + Vector3::y() * y[S];
-        let wf = rf * Vector3::new(y[WF], y[WF + 1], y[WF + 2]);
-        let wt = rt * Vector3::new(y[WT], y[WT + 1], y[WT + 2]);
-        let wp = rp * Vector3::new(y[WP], y[WP + 1], y[WP + 2]);
-        let pp = Vector3::new(y[PP], y[PP + 1], y[PP + 2]);
+        let rf = quat_matrix(&y[Block::FemurQuat.range()]);
+        let rt = quat_matrix(&y[Block::TibiaQuat.range()]);
+        let rp = quat_matrix(&y[Block::PatellaQuat.range()]);
+        let hip = rig.hip0 + Vector3::y() * y[Block::Slide.at()];
+        let wf = rf * Block::FemurOmega.vector(y);
+        let wt = rt * Block::TibiaOmega.vector(y);
+        let wp = rp * Block::PatellaOmega.vector(y);
+        let pp = Block::PatellaPos.vector(y);
         Bodies {
             femur: BodyState {
                 origin: hip - rf * hip_body,
                 rot: rf,
                 omega: wf,
                 ref_point: hip,
-                ref_velocity: Vector3::y() * y[SD],
+                ref_velocity: Vector3::y() * y[Block::SlideRate.at()],
             },
             tibia: BodyState {
                 origin: rig.ankle - rt * ankle_body,
@@ -129,7 +210,7 @@ impl Bodies {
                 rot: rp,
                 omega: wp,
                 ref_point: pp,
-                ref_velocity: Vector3::new(y[VP], y[VP + 1], y[VP + 2]),
+                ref_velocity: Block::PatellaVel.vector(y),
             },
             hip,
         }

@@ -389,7 +389,7 @@ pub fn values(
             put(v);
         }
     }
-    put(y[crate::physics::state::S] - s0);
-    put(y[crate::physics::state::SD]);
+    put(y[crate::physics::state::Block::Slide.at()] - s0);
+    put(y[crate::physics::state::Block::SlideRate.at()]);
     put(rep.spin_moment);
 }

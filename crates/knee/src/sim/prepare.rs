@@ -89,7 +89,7 @@ pub fn prepare_under(lm: &LoadedModel, loads: &Loads) -> Result<Prepared, SimErr
     system.wrenches(&eq.y, &Loads::default(), Some(&mut rep));
     system.cable_ref_length = rep.cable_length.clone();
     system.quadriceps_pretension = eq.quadriceps_pretension;
-    let slide0 = eq.y[crate::physics::state::S];
+    let slide0 = eq.y[crate::physics::state::Block::Slide.at()];
     Ok(Prepared {
         y0: eq.y.clone(),
         ligament_pre: rep.ligament_length.clone(),

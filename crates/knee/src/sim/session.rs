@@ -2,6 +2,7 @@
 //! use it too). One IDA memory for the whole run; re-initialised only when inputs jump.
 use crate::model::LoadedModel;
 use crate::physics::Loads;
+use crate::physics::state::Block;
 use ida::{CalcIcMode, Ida, IdaStats};
 
 use super::SimError;
@@ -288,20 +289,19 @@ impl Session {
 
     /// Current world poses of the femur, tibia and patella.
     pub fn body_poses(&self) -> BodyPoses {
-        use crate::physics::state::{QF, QP, QT};
         let y = self.ida.y();
         let b = self.ida.problem().system.bodies(y);
-        let pose = |origin: &nalgebra::Vector3<f64>, q: usize| {
-            let n = y[q..q + 4].iter().map(|c| c * c).sum::<f64>().sqrt();
+        let pose = |origin: &nalgebra::Vector3<f64>, q: Block| {
+            let n = y[q.range()].iter().map(|c| c * c).sum::<f64>().sqrt();
             BodyPose {
                 position: [origin.x, origin.y, origin.z],
-                quaternion: std::array::from_fn(|i| y[q + i] / n),
+                quaternion: std::array::from_fn(|i| y[q.at() + i] / n),
             }
         };
         [
-            pose(&b.femur.origin, QF),
-            pose(&b.tibia.origin, QT),
-            pose(&b.patella.origin, QP),
+            pose(&b.femur.origin, Block::FemurQuat),
+            pose(&b.tibia.origin, Block::TibiaQuat),
+            pose(&b.patella.origin, Block::PatellaQuat),
         ]
     }
 

@@ -344,7 +344,7 @@ impl Fixture {
         }
     }
 
-    fn lm_options(&self) -> LmOptions {
+    fn solver_options(&self) -> LmOptions {
         // Largest step: 0.02 rad, 1 mm, 1 mm, 0.02 rad.
         let lim = [
             0.02, 0.02, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 0.02, 0.02, 0.02,
@@ -376,7 +376,7 @@ impl Fixture {
             self.equations(&start.moved(&full(x)), load, &mut all);
             e.copy_from_slice(&all[..n]);
         };
-        let mut opts = self.lm_options();
+        let mut opts = self.solver_options();
         opts.step_limits.truncate(n);
         opts.fd_steps.truncate(n);
         let LmSolution {

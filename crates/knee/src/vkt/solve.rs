@@ -4,7 +4,7 @@
 //! iterates accepted below `stall_tolerance`).
 use super::VktError;
 use crate::physics::levenberg_marquardt::{
-    self as lm, Differences, LmFailure, LmIterate, LmSettings, Stall, max_norm,
+    self, Differences, LmFailure, LmIterate, LmSettings, Stall, max_norm,
 };
 
 /// Options of one solve.
@@ -73,7 +73,7 @@ where
         }
     };
     let g = |x: &[f64], e: &mut Vec<f64>| f(x, e);
-    match lm::solve(g, x0.to_vec(), &settings, trace) {
+    match levenberg_marquardt::solve(g, x0.to_vec(), &settings, trace) {
         Ok(s) => Ok(LmSolution {
             x: s.x,
             residual_norm: s.residual_norm,
