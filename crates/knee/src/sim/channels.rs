@@ -2,9 +2,11 @@
 //! outputs all read. Display units (deg, mm, %) are for CSV and plots.
 use std::sync::LazyLock;
 
+use super::channel_sample::{
+    CableQuantity as CQ, Contact, ContactQuantity as KQ, Coordinate, LigamentQuantity as LQ,
+    Sample, Source,
+};
 use crate::model::{CABLE_NAMES, LIGAMENT_NAMES};
-use crate::physics::forces::ForceReport;
-use crate::physics::frames::grood_suntay;
 use crate::physics::{KneeSystem, Loads};
 
 /// One output quantity.
@@ -18,6 +20,8 @@ pub struct Channel {
     /// Unit and factor (SI × factor) used in CSV files and plots.
     pub display_unit: &'static str,
     pub display_factor: f64,
+    /// What the value is.
+    pub source: Source,
 }
 
 const DEG: (&str, f64) = ("deg", 180.0 / std::f64::consts::PI);
@@ -34,6 +38,7 @@ fn ch(
     unit: &'static str,
     description: String,
     display: (&'static str, f64),
+    source: Source,
 ) -> Channel {
     let display_unit = if display.0.is_empty() {
         unit
@@ -46,221 +51,251 @@ fn ch(
         description: leak(description),
         display_unit,
         display_factor: display.1,
+        source,
     }
 }
 
 /// Names of the three contacts.
-pub const CONTACT_NAMES: [&str; 3] = ["medial", "lateral", "patellofemoral"];
+pub const CONTACT_NAMES: [&str; 3] = [
+    Contact::Medial.name(),
+    Contact::Lateral.name(),
+    Contact::Patellofemoral.name(),
+];
+
+const AXES: [&str; 3] = ["x", "y", "z"];
 
 static CHANNELS: LazyLock<Vec<Channel>> = LazyLock::new(|| {
     let mut c = Vec::new();
     let s = |x: &str| x.to_string();
-    c.push(ch(
-        s("load.impact_force"),
-        "N",
-        s("downward impact force on the femoral slide"),
-        SAME,
-    ));
-    c.push(ch(
-        s("load.posterior_force"),
-        "N",
-        s("posterior force at the mid plateau (loads.posterior_point_tibia_mm)"),
-        SAME,
-    ));
-    c.push(ch(
-        s("load.valgus_moment"),
-        "N.m",
-        s("external valgus moment on the tibia"),
-        SAME,
-    ));
-    c.push(ch(
-        s("load.internal_moment"),
-        "N.m",
-        s("external internal-rotation moment on the tibia"),
-        SAME,
-    ));
-    for (n, u, d, disp) in [
+    for (n, d, unit, src) in [
+        (
+            "impact_force",
+            "downward impact force on the femoral slide",
+            "N",
+            Source::ImpactForce,
+        ),
+        (
+            "posterior_force",
+            "posterior force at the mid plateau (loads.posterior_point_tibia_mm)",
+            "N",
+            Source::PosteriorForce,
+        ),
+        (
+            "valgus_moment",
+            "external valgus moment on the tibia",
+            "N.m",
+            Source::ValgusMoment,
+        ),
+        (
+            "internal_moment",
+            "external internal-rotation moment on the tibia",
+            "N.m",
+            Source::InternalMoment,
+        ),
+    ] {
+        c.push(ch(format!("load.{n}"), unit, s(d), SAME, src));
+    }
+    // The knee's Grood-Suntay coordinates.
+    for (n, q, u, d, disp) in [
         (
             "flexion",
+            Coordinate::Flexion,
             "rad",
             "knee flexion (Grood-Suntay, about the femoral z axis), positive = bending",
             DEG,
         ),
         (
             "adduction",
+            Coordinate::Adduction,
             "rad",
             "knee adduction (varus) about the floating axis",
             DEG,
         ),
         (
             "internal_rotation",
+            Coordinate::InternalRotation,
             "rad",
             "tibial internal rotation about the tibial y axis",
             DEG,
         ),
         (
             "anterior_translation",
+            Coordinate::Anterior,
             "m",
             "anterior translation of the tibial origin (floating axis)",
             MM,
         ),
         (
             "superior_translation",
+            Coordinate::Superior,
             "m",
             "superior translation of the tibial origin (tibial y axis)",
             MM,
         ),
         (
             "lateral_translation",
+            Coordinate::Lateral,
             "m",
             "lateral translation of the tibial origin (femoral z axis)",
             MM,
         ),
     ] {
-        c.push(ch(format!("knee.{n}"), u, s(d), disp));
+        c.push(ch(format!("knee.{n}"), u, s(d), disp, Source::Knee(q)));
     }
-    for (n, u, d, disp) in [
-        (
-            "position_x",
+    for (i, a) in ["anterior", "superior", "lateral"].iter().enumerate() {
+        c.push(ch(
+            format!("patella.position_{}", AXES[i]),
             "m",
-            "patella origin in the femur frame, anterior",
+            format!("patella origin in the femur frame, {a}"),
             MM,
-        ),
-        (
-            "position_y",
-            "m",
-            "patella origin in the femur frame, superior",
-            MM,
-        ),
-        (
-            "position_z",
-            "m",
-            "patella origin in the femur frame, lateral",
-            MM,
-        ),
+            Source::PatellaPosition(i),
+        ));
+    }
+    for (n, q, d) in [
         (
             "flexion",
-            "rad",
+            Coordinate::Flexion,
             "patellar flexion relative to the femur",
-            DEG,
         ),
         (
             "tilt",
-            "rad",
+            Coordinate::Adduction,
             "patellar tilt (rotation about the floating axis)",
-            DEG,
         ),
         (
             "rotation",
-            "rad",
+            Coordinate::InternalRotation,
             "patellar rotation about its own y axis",
-            DEG,
         ),
     ] {
-        c.push(ch(format!("patella.{n}"), u, s(d), disp));
+        c.push(ch(
+            format!("patella.{n}"),
+            "rad",
+            s(d),
+            DEG,
+            Source::PatellaRotation(q),
+        ));
     }
-    for l in LIGAMENT_NAMES {
-        c.push(ch(
-            format!("ligament.{l}.length"),
-            "m",
-            format!("{l} length"),
-            MM,
-        ));
-        c.push(ch(
-            format!("ligament.{l}.strain"),
-            "1",
-            format!("{l} strain (L - L0)/L0"),
-            PCT,
-        ));
-        c.push(ch(
-            format!("ligament.{l}.relative_strain"),
-            "1",
-            format!("{l} strain relative to the pre-impact length"),
-            PCT,
-        ));
-        c.push(ch(
-            format!("ligament.{l}.force"),
-            "N",
-            format!("{l} tension"),
-            SAME,
-        ));
+    // The paper's 14 bundles come first in every model (KneeModel::new); others have no
+    // channels.
+    for (i, l) in LIGAMENT_NAMES.iter().enumerate() {
+        for (n, q, u, d, disp) in [
+            ("length", LQ::Length, "m", format!("{l} length"), MM),
+            (
+                "strain",
+                LQ::Strain,
+                "1",
+                format!("{l} strain (L - L0)/L0"),
+                PCT,
+            ),
+            (
+                "relative_strain",
+                LQ::RelativeStrain,
+                "1",
+                format!("{l} strain relative to the pre-impact length"),
+                PCT,
+            ),
+            ("force", LQ::Force, "N", format!("{l} tension"), SAME),
+        ] {
+            c.push(ch(
+                format!("ligament.{l}.{n}"),
+                u,
+                d,
+                disp,
+                Source::Ligament(i, q),
+            ));
+        }
     }
     c.push(ch(
         s("acl.relative_strain"),
         "1",
         s("mean relative strain of ACLa and ACLp (the paper's ACL strain)"),
         PCT,
+        Source::AclRelativeStrain,
     ));
-    for m in CABLE_NAMES {
-        c.push(ch(
-            format!("muscle.{m}.force"),
-            "N",
-            format!("{m} cable tension"),
-            SAME,
-        ));
-        c.push(ch(
-            format!("muscle.{m}.length"),
-            "m",
-            format!("{m} musculotendon (cable) length"),
-            MM,
-        ));
-        c.push(ch(
-            format!("muscle.{m}.velocity"),
-            "m/s",
-            format!("{m} lengthening velocity"),
-            SAME,
-        ));
-    }
-    for k in CONTACT_NAMES {
-        let frame = if k == "patellofemoral" {
-            "femur"
-        } else {
-            "tibia"
-        };
-        let on = if k == "patellofemoral" {
-            "patella"
-        } else {
-            "femur"
-        };
-        c.push(ch(
-            format!("contact.{k}.force"),
-            "N",
-            format!("{k} contact force magnitude"),
-            SAME,
-        ));
-        c.push(ch(
-            format!("contact.{k}.penetration"),
-            "m",
-            format!("{k} penetration depth"),
-            MM,
-        ));
-        c.push(ch(
-            format!("contact.{k}.area"),
-            "m2",
-            format!("{k} loaded cartilage area (mesh contact; 0 for analytic surfaces)"),
-            ("mm2", 1e6),
-        ));
-        c.push(ch(
-            format!("contact.{k}.peak_pressure"),
-            "N/m2",
-            format!("{k} peak cartilage pressure (mesh contact; 0 for analytic surfaces)"),
-            ("MPa", 1e-6),
-        ));
-        for a in ["x", "y", "z"] {
-            c.push(ch(
-                format!("contact.{k}.force_{a}"),
-                "N",
-                format!("{k} contact force on the {on}, {frame} frame {a}"),
+    for (i, m) in CABLE_NAMES.iter().enumerate() {
+        for (n, q, u, d, disp) in [
+            ("force", CQ::Force, "N", format!("{m} cable tension"), SAME),
+            (
+                "length",
+                CQ::Length,
+                "m",
+                format!("{m} musculotendon (cable) length"),
+                MM,
+            ),
+            (
+                "velocity",
+                CQ::Velocity,
+                "m/s",
+                format!("{m} lengthening velocity"),
                 SAME,
+            ),
+        ] {
+            c.push(ch(
+                format!("muscle.{m}.{n}"),
+                u,
+                d,
+                disp,
+                Source::Cable(i, q),
             ));
         }
-        for a in ["x", "y", "z"] {
+    }
+    for k in Contact::ALL {
+        let (n, frame, on) = (k.name(), k.frame(), k.acts_on());
+        let mut put = |what: &str, u, d: String, disp, q| {
             c.push(ch(
-                format!("contact.{k}.point_{a}"),
-                "m",
-                format!("{k} contact point, {frame} frame {a}"),
-                MM,
+                format!("contact.{n}.{what}"),
+                u,
+                d,
+                disp,
+                Source::Contact(k, q),
             ));
+        };
+        put(
+            "force",
+            "N",
+            format!("{n} contact force magnitude"),
+            SAME,
+            KQ::Force,
+        );
+        put(
+            "penetration",
+            "m",
+            format!("{n} penetration depth"),
+            MM,
+            KQ::Penetration,
+        );
+        put(
+            "area",
+            "m2",
+            format!("{n} loaded cartilage area (mesh contact; 0 for analytic surfaces)"),
+            ("mm2", 1e6),
+            KQ::Area,
+        );
+        put(
+            "peak_pressure",
+            "N/m2",
+            format!("{n} peak cartilage pressure (mesh contact; 0 for analytic surfaces)"),
+            ("MPa", 1e-6),
+            KQ::PeakPressure,
+        );
+        for (i, a) in AXES.iter().enumerate() {
+            put(
+                &format!("force_{a}"),
+                "N",
+                format!("{n} contact force on the {on}, {frame} frame {a}"),
+                SAME,
+                KQ::ForceComponent(i),
+            );
+        }
+        for (i, a) in AXES.iter().enumerate() {
+            put(
+                &format!("point_{a}"),
+                "m",
+                format!("{n} contact point, {frame} frame {a}"),
+                MM,
+                KQ::PointComponent(i),
+            );
         }
     }
     c.push(ch(
@@ -268,18 +303,21 @@ static CHANNELS: LazyLock<Vec<Channel>> = LazyLock::new(|| {
         "m",
         s("femoral slide displacement from the equilibrium, up positive"),
         MM,
+        Source::SlidePosition,
     ));
     c.push(ch(
         s("slide.velocity"),
         "m/s",
         s("femoral slide velocity, up positive"),
         SAME,
+        Source::SlideVelocity,
     ));
     c.push(ch(
         s("rig.spin_moment"),
         "N.m",
         s("moment of the spin-holding spring at the lower spherical joint"),
         SAME,
+        Source::SpinMoment,
     ));
     c
 });
@@ -294,8 +332,9 @@ pub fn channel_index(name: &str) -> Option<usize> {
     CHANNELS.iter().position(|c| c.name == name)
 }
 
-/// Fills `out` (length `channels().len()`) with the values at state `y`. `ligament_pre` are
-/// the ligament lengths at the pre-impact equilibrium; `s0` the slide position there.
+/// Fills `out` (length `channels().len()`) with the values at state `y`, each read from its
+/// channel's [`Source`]. `ligament_pre` are the ligament lengths at the pre-impact
+/// equilibrium; `s0` the slide position there.
 pub fn values(
     sys: &KneeSystem,
     y: &[f64],
@@ -304,92 +343,8 @@ pub fn values(
     s0: f64,
     out: &mut [f64],
 ) {
-    let mut rep = ForceReport::default();
-    let b = sys.bodies(y);
-    sys.wrenches_on(&b, loads, Some(&mut rep));
-    let rf_t = b.femur.rot.transpose();
-    let mut o = out.iter_mut();
-    let mut put = |v: f64| {
-        if let Some(slot) = o.next() {
-            *slot = v;
-        }
-    };
-    put(loads.impact_force);
-    put(loads.posterior_force);
-    put(loads.valgus_moment);
-    put(loads.internal_moment);
-    let j = grood_suntay(
-        &(rf_t * b.tibia.rot),
-        &(rf_t * (b.tibia.origin - b.femur.origin)),
-    );
-    for v in [
-        j.flexion,
-        j.adduction,
-        j.internal_rotation,
-        j.anterior,
-        j.superior,
-        j.lateral,
-    ] {
-        put(v);
+    let sample = Sample::at(sys, y, loads, ligament_pre, s0);
+    for (slot, c) in out.iter_mut().zip(CHANNELS.iter()) {
+        *slot = sample.read(c.source);
     }
-    let pj = grood_suntay(
-        &(rf_t * b.patella.rot),
-        &(rf_t * (b.patella.origin - b.femur.origin)),
-    );
-    let pp = rf_t * (b.patella.origin - b.femur.origin);
-    for v in [
-        pp.x,
-        pp.y,
-        pp.z,
-        pj.flexion,
-        pj.adduction,
-        pj.internal_rotation,
-    ] {
-        put(v);
-    }
-    let mut acl = 0.0;
-    // The paper's 14 bundles come first (KneeModel::new); bundles it lacks have no channels.
-    for (i, &pre) in ligament_pre.iter().enumerate().take(LIGAMENT_NAMES.len()) {
-        let len = rep.ligament_length[i];
-        let rel = (len - pre) / pre;
-        if i < 2 {
-            acl += 0.5 * rel;
-        }
-        put(len);
-        put(rep.ligament_strain[i]);
-        put(rel);
-        put(rep.ligament_force[i]);
-    }
-    put(acl);
-    for i in 0..rep.cable_force.len() {
-        put(rep.cable_force[i]);
-        put(rep.cable_length[i]);
-        put(rep.cable_velocity[i]);
-    }
-    for (k, c) in rep.contacts.iter().enumerate() {
-        let (rot, origin) = if k == 2 {
-            (rf_t, b.femur.origin)
-        } else {
-            (b.tibia.rot.transpose(), b.tibia.origin)
-        };
-        let f = rot * c.force_vector;
-        let p = rot * (c.point - origin);
-        for v in [
-            c.force,
-            c.depth,
-            c.area,
-            c.peak_pressure,
-            f.x,
-            f.y,
-            f.z,
-            p.x,
-            p.y,
-            p.z,
-        ] {
-            put(v);
-        }
-    }
-    put(y[crate::physics::state::Block::Slide.at()] - s0);
-    put(y[crate::physics::state::Block::SlideRate.at()]);
-    put(rep.spin_moment);
 }

@@ -1,6 +1,7 @@
 //! Running the knee: equilibrium, IDA, sampled outputs, summaries. Sits between the physics
 //! (which knows nothing of IDA) and the CLI, output writers and FMU.
 mod cache;
+mod channel_sample;
 mod channels;
 mod inputs;
 mod jacobian;
@@ -12,6 +13,9 @@ mod state_check;
 mod summary;
 
 pub use cache::EquilibriumCache;
+pub use channel_sample::{
+    CableQuantity, Contact, ContactQuantity, Coordinate, LigamentQuantity, Source,
+};
 pub use channels::{CONTACT_NAMES, Channel, channel_index, channels, values as channel_values_of};
 pub use inputs::{Inputs, LoadSource, ProfileLoads};
 pub use jacobian::jacobian;
