@@ -17,6 +17,8 @@ for dir in */tests */*/tests; do
       { echo "test.sh: $f is not a module of $dir/main.rs (add \`mod $m;\`)"; exit 1; }
   done
 done
+# ARCHITECTURE.md's crate table and layering rules against the manifests and sources.
+./scripts/check-architecture.sh
 log="$(mktemp)"
 cargo build --workspace --all-targets --quiet
 set +e

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Checks that ARCHITECTURE.md's crate table matches the workspace (run by test.sh):
+# - every workspace package has a row with its path, and every row is a package;
+# - the row's "depends on" names exactly the package's workspace dependencies (by library
+#   name), and every other name in it is one of its real dependencies;
+# - the layering rules below hold: physics knows nothing of IDA, FMI or the simulation, the
+#   knee knows no FMI, ida/fmi2/series/mesh/osim/viewer know nothing of the knee.
+# Exits non-zero with one line per mismatch.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+cargo metadata --format-version 1 --no-deps --offline --quiet | python3 -c '
+import json, re, sys, pathlib
+
+root = pathlib.Path(".").resolve()
+meta = json.load(sys.stdin)
+doc = pathlib.Path("ARCHITECTURE.md").read_text()
+errors = []
+
+# Workspace packages: name -> (path, library name, normal dependencies by local name).
+pkgs = {}
+for p in meta["packages"]:
+    path = str(pathlib.Path(p["manifest_path"]).parent.relative_to(root))
+    lib = next((t["name"] for t in p["targets"]
+                if set(t["kind"]) & {"lib", "rlib", "cdylib"}), p["name"])
+    pkgs[p["name"]] = (path, lib, p["dependencies"])
+local = {name: lib for name, (_, lib, _) in pkgs.items()}
+
+def dep_names(deps):
+    """Normal dependencies: workspace ones by library name, others by package name."""
+    ws, ext = set(), set()
+    for d in deps:
+        if d["kind"] is not None:
+            continue
+        if d["name"] in local:
+            ws.add(local[d["name"]])
+        else:
+            ext.add(d["name"])
+    return ws, ext
+
+# Rows of the table: | `package` ... | path | depends on | holds |
+rows = {}
+for line in doc.splitlines():
+    m = re.match(r"\|\s*`([\w-]+)`[^|]*\|\s*([\w/]+)\s*\|([^|]*)\|", line)
+    if m:
+        names = {n.strip().strip("`") for n in m.group(3).split(",") if n.strip() not in ("", "-", "—")}
+        rows[m.group(1)] = (m.group(2), names)
+
+for name, (path, lib, deps) in sorted(pkgs.items()):
+    if name not in rows:
+        errors.append(f"ARCHITECTURE.md: no row for the package `{name}` ({path})")
+        continue
+    doc_path, listed = rows[name]
+    if doc_path != path:
+        errors.append(f"ARCHITECTURE.md: `{name}` is at {path}, the table says {doc_path}")
+    ws, ext = dep_names(deps)
+    listed_ws = {n for n in listed if n in local.values()}
+    for n in sorted(ws - listed_ws):
+        errors.append(f"ARCHITECTURE.md: `{name}` depends on `{n}` ({path}/Cargo.toml); the table does not say so")
+    for n in sorted(listed_ws - ws):
+        errors.append(f"ARCHITECTURE.md: the table says `{name}` depends on `{n}`; {path}/Cargo.toml does not")
+    for n in sorted(listed - listed_ws - ext):
+        errors.append(f"ARCHITECTURE.md: the table lists `{n}` for `{name}`, which is not a dependency in {path}/Cargo.toml")
+for name in sorted(set(rows) - set(pkgs)):
+    errors.append(f"ARCHITECTURE.md: the row `{name}` is not a workspace package")
+
+# Layering: which workspace libraries a package may use.
+lower = {"ida": set(), "series": set(), "mesh": set(), "osim": set(), "viewer": set(),
+         "fmi2": {"series"}}
+for name, (path, lib, deps) in pkgs.items():
+    if lib in lower:
+        ws, _ = dep_names(deps)
+        for n in sorted(ws - lower[lib]):
+            errors.append(f"layering: `{lib}` ({path}) must not depend on `{n}`")
+    if name == "kneesim" and "fmi2" in dep_names(deps)[0]:
+        errors.append(f"layering: the knee ({path}) must know no FMI, but depends on `fmi2`")
+
+# Physics is below the simulation: no IDA, FMI or sim in crates/knee/src/physics.
+for f in sorted(pathlib.Path("crates/knee/src/physics").rglob("*.rs")):
+    for i, line in enumerate(f.read_text().splitlines(), 1):
+        code = line.split("//")[0]
+        if re.search(r"\b(ida|fmi2|sundials_sys)::|\bcrate::(sim|study|output|vkt|calibrate)\b", code):
+            errors.append(f"layering: {f}:{i} physics uses the solver or a higher layer: {line.strip()}")
+
+for e in errors:
+    print(e)
+sys.exit(1 if errors else 0)
+'
