@@ -6,7 +6,9 @@
 //! l_MT(t) = muscle.mt_length_offset + input.mt_length + input.mt_velocity·(t − t_step).
 //! The state (activation, fibre length) is integrated with classical RK4 on equal substeps
 //! of at most 0.1 ms (fixed-step: the setupExperiment tolerance is not used).
-use crate::muscle_hill::{HillMuscle, MIN_ACTIVATION, MuscleError, MuscleParams, MuscleState};
+use crate::muscle_hill::{
+    HillMuscle, MIN_ACTIVATION, MuscleError, MuscleOutputs, MuscleParams, MuscleState,
+};
 use fmi2::export::{
     DefaultExperiment, Experiment, Fmi2Model, InstanceContext, Log, ModelInfo, StepError, Values,
 };
@@ -31,153 +33,149 @@ at most 0.1 ms); the tolerance of fmi2SetupExperiment is not used.</p>
 <p>Defaults: the four quadriceps heads of Lenhart et al. 2015 (rectus femoris, vastus
 intermedius, lateralis, medialis) lumped: F0 summed, lengths and pennation F0-weighted.</p>"#;
 
-/// A Real parameter of the muscle: (variable name, unit, description, field).
+/// A field of the muscle's parameters.
 type ParamField = fn(&mut MuscleParams) -> &mut f64;
-const REAL_PARAMS: &[(&str, &str, &str, ParamField)] = &[
-    (
-        "muscle.max_isometric_force",
-        "N",
-        "maximum isometric force F0 (default: the four Lenhart 2015 quadriceps heads summed)",
-        |p| &mut p.max_isometric_force,
-    ),
-    (
-        "muscle.optimal_fiber_length",
-        "m",
-        "optimal fibre length (F0-weighted mean of the quadriceps heads)",
-        |p| &mut p.optimal_fiber_length,
-    ),
-    (
-        "muscle.tendon_slack_length",
-        "m",
-        "tendon slack length (F0-weighted mean)",
-        |p| &mut p.tendon_slack_length,
-    ),
-    (
-        "muscle.pennation_angle_at_optimal",
-        "rad",
-        "pennation angle at optimal fibre length (F0-weighted mean)",
-        |p| &mut p.pennation_angle_at_optimal,
-    ),
-    (
-        "muscle.max_contraction_velocity",
-        "1/s",
-        "maximum contraction velocity in optimal fibre lengths per second",
-        |p| &mut p.max_contraction_velocity,
-    ),
-    (
-        "muscle.activation_time_constant",
-        "s",
-        "activation time constant (Thelen 2003)",
-        |p| &mut p.activation_time_constant,
-    ),
-    (
-        "muscle.deactivation_time_constant",
-        "s",
-        "deactivation time constant (Thelen 2003)",
-        |p| &mut p.deactivation_time_constant,
-    ),
-    (
-        "muscle.fiber_damping",
-        "1",
-        "normalized fibre damping (Millard 2013)",
-        |p| &mut p.fiber_damping,
-    ),
-    (
-        "muscle.tendon_strain_at_max_isometric",
-        "1",
-        "tendon strain at F0 (Thelen 2003)",
-        |p| &mut p.tendon_strain_at_max_isometric,
-    ),
-    (
-        "muscle.passive_strain_at_max_isometric",
-        "1",
-        "passive fibre strain at F0 (Thelen 2003)",
-        |p| &mut p.passive_strain_at_max_isometric,
-    ),
-];
+/// An output of the muscle at the end of a step (its outputs, the musculotendon length used).
+type OutputField = fn(&MuscleOutputs, f64) -> f64;
 
-/// Value references of the muscle FMU, looked up once by name.
-struct Vrs {
-    excitation: u32,
-    mt_length: u32,
-    mt_velocity: u32,
-    params: Vec<u32>,
-    compliant: u32,
-    initial_activation: u32,
-    offset: u32,
-    outputs: [u32; 9],
+/// How the FMU reads or writes one variable: the accessor of an [`Entry`].
+#[derive(Clone, Copy)]
+enum Access {
+    Excitation,
+    MtLength,
+    MtVelocity,
+    MtLengthOffset,
+    /// A positive Real field of [`MuscleParams`].
+    Param(ParamField),
+    CompliantTendon,
+    InitialActivation,
+    Output(OutputField),
 }
 
-const OUTPUTS: [(&str, &str, &str); 9] = [
-    (
-        "muscle.force",
-        "N",
-        "tendon force, the force to feed into the knee's quadriceps input",
-    ),
-    ("muscle.activation", "1", "activation"),
-    ("muscle.fiber_length", "m", "fibre length"),
-    (
-        "muscle.fiber_velocity",
-        "m/s",
-        "fibre velocity (positive = lengthening)",
-    ),
-    (
-        "muscle.normalized_fiber_length",
-        "1",
-        "fibre length / optimal fibre length",
-    ),
-    ("muscle.pennation_angle", "rad", "pennation angle"),
-    (
-        "muscle.tendon_strain",
-        "1",
-        "tendon strain (0 for a rigid tendon)",
-    ),
-    ("muscle.passive_force", "N", "passive fibre force"),
-    (
-        "muscle.mt_length",
-        "m",
-        "musculotendon length used (offset + input)",
-    ),
-];
+/// One variable of the FMU: its declaration (name, causality, variability, unit, description,
+/// start, bounds) and its accessor. The value reference is the entry's index.
+struct Entry {
+    variable: Variable,
+    access: Access,
+}
+
+fn entry(variable: Variable, access: Access) -> Entry {
+    Entry { variable, access }
+}
 
 fn default_mt_length(p: &MuscleParams) -> f64 {
     p.tendon_slack_length * 1.01 + p.optimal_fiber_length * p.pennation_angle_at_optimal.cos()
 }
 
-fn table() -> VariableTable {
+/// The one list of the FMU's variables, in value-reference order.
+fn entries() -> Vec<Entry> {
     let mut p = MuscleParams::quadriceps_lenhart2015();
     let mut v = vec![
-        Variable::real_input(
-            "input.excitation",
-            "1",
-            0.0,
-            "neural excitation, 0..1 (held over a step)",
-        )
-        .bounded(Some(0.0), Some(1.0)),
-        Variable::real_input(
-            "input.mt_length",
-            "m",
-            default_mt_length(&p),
-            "musculotendon length at the step start (plus muscle.mt_length_offset)",
+        entry(
+            Variable::real_input(
+                "input.excitation",
+                "1",
+                0.0,
+                "neural excitation, 0..1 (held over a step)",
+            )
+            .bounded(Some(0.0), Some(1.0)),
+            Access::Excitation,
         ),
-        Variable::real_input(
-            "input.mt_velocity",
-            "m/s",
-            0.0,
-            "musculotendon lengthening velocity; extrapolates the length over the step",
+        entry(
+            Variable::real_input(
+                "input.mt_length",
+                "m",
+                default_mt_length(&p),
+                "musculotendon length at the step start (plus muscle.mt_length_offset)",
+            ),
+            Access::MtLength,
+        ),
+        entry(
+            Variable::real_input(
+                "input.mt_velocity",
+                "m/s",
+                0.0,
+                "musculotendon lengthening velocity; extrapolates the length over the step",
+            ),
+            Access::MtVelocity,
         ),
     ];
-    for (name, unit, desc, field) in REAL_PARAMS {
-        v.push(
-            Variable::real_parameter(*name, unit, *field(&mut p), *desc).bounded(Some(0.0), None),
-        );
+    let params: [(&str, &str, &str, ParamField); 10] = [
+        (
+            "muscle.max_isometric_force",
+            "N",
+            "maximum isometric force F0 (default: the four Lenhart 2015 quadriceps heads summed)",
+            |p| &mut p.max_isometric_force,
+        ),
+        (
+            "muscle.optimal_fiber_length",
+            "m",
+            "optimal fibre length (F0-weighted mean of the quadriceps heads)",
+            |p| &mut p.optimal_fiber_length,
+        ),
+        (
+            "muscle.tendon_slack_length",
+            "m",
+            "tendon slack length (F0-weighted mean)",
+            |p| &mut p.tendon_slack_length,
+        ),
+        (
+            "muscle.pennation_angle_at_optimal",
+            "rad",
+            "pennation angle at optimal fibre length (F0-weighted mean)",
+            |p| &mut p.pennation_angle_at_optimal,
+        ),
+        (
+            "muscle.max_contraction_velocity",
+            "1/s",
+            "maximum contraction velocity in optimal fibre lengths per second",
+            |p| &mut p.max_contraction_velocity,
+        ),
+        (
+            "muscle.activation_time_constant",
+            "s",
+            "activation time constant (Thelen 2003)",
+            |p| &mut p.activation_time_constant,
+        ),
+        (
+            "muscle.deactivation_time_constant",
+            "s",
+            "deactivation time constant (Thelen 2003)",
+            |p| &mut p.deactivation_time_constant,
+        ),
+        (
+            "muscle.fiber_damping",
+            "1",
+            "normalized fibre damping (Millard 2013)",
+            |p| &mut p.fiber_damping,
+        ),
+        (
+            "muscle.tendon_strain_at_max_isometric",
+            "1",
+            "tendon strain at F0 (Thelen 2003)",
+            |p| &mut p.tendon_strain_at_max_isometric,
+        ),
+        (
+            "muscle.passive_strain_at_max_isometric",
+            "1",
+            "passive fibre strain at F0 (Thelen 2003)",
+            |p| &mut p.passive_strain_at_max_isometric,
+        ),
+    ];
+    for (name, unit, desc, field) in params {
+        // Every one of them must be positive (checked by `check_value`); 0 is the XML bound.
+        let var = Variable::real_parameter(name, unit, *field(&mut p), desc);
+        v.push(entry(var.bounded(Some(0.0), None), Access::Param(field)));
     }
-    v.push(Variable::boolean_parameter(
-        "muscle.compliant_tendon",
-        true,
-        "compliant (true) or rigid (false) tendon",
+    v.push(entry(
+        Variable::boolean_parameter(
+            "muscle.compliant_tendon",
+            true,
+            "compliant (true) or rigid (false) tendon",
+        ),
+        Access::CompliantTendon,
     ));
-    v.push(
+    v.push(entry(
         Variable::real_parameter(
             "muscle.initial_activation",
             "1",
@@ -185,33 +183,81 @@ fn table() -> VariableTable {
             "activation at the start time",
         )
         .bounded(Some(MIN_ACTIVATION), Some(1.0)),
-    );
-    v.push(Variable::real_parameter(
-        "muscle.mt_length_offset",
-        "m",
-        0.0,
-        "added to input.mt_length (maps a rig cable length to a musculotendon length)",
+        Access::InitialActivation,
     ));
-    for (name, unit, desc) in OUTPUTS {
-        v.push(Variable::real_output(name, unit, desc));
+    v.push(entry(
+        Variable::real_parameter(
+            "muscle.mt_length_offset",
+            "m",
+            0.0,
+            "added to input.mt_length (maps a rig cable length to a musculotendon length)",
+        ),
+        Access::MtLengthOffset,
+    ));
+    let outputs: [(&str, &str, &str, OutputField); 9] = [
+        (
+            "muscle.force",
+            "N",
+            "tendon force, the force to feed into the knee's quadriceps input",
+            |o, _| o.force,
+        ),
+        ("muscle.activation", "1", "activation", |o, _| o.activation),
+        ("muscle.fiber_length", "m", "fibre length", |o, _| {
+            o.fiber_length
+        }),
+        (
+            "muscle.fiber_velocity",
+            "m/s",
+            "fibre velocity (positive = lengthening)",
+            |o, _| o.fiber_velocity,
+        ),
+        (
+            "muscle.normalized_fiber_length",
+            "1",
+            "fibre length / optimal fibre length",
+            |o, _| o.normalized_fiber_length,
+        ),
+        (
+            "muscle.pennation_angle",
+            "rad",
+            "pennation angle",
+            |o, _| o.pennation_angle,
+        ),
+        (
+            "muscle.tendon_strain",
+            "1",
+            "tendon strain (0 for a rigid tendon)",
+            |o, _| o.tendon_strain,
+        ),
+        (
+            "muscle.passive_force",
+            "N",
+            "passive fibre force",
+            |o, _| o.passive_force,
+        ),
+        (
+            "muscle.mt_length",
+            "m",
+            "musculotendon length used (offset + input)",
+            |_, lmt| lmt,
+        ),
+    ];
+    for (name, unit, desc, field) in outputs {
+        v.push(entry(
+            Variable::real_output(name, unit, desc),
+            Access::Output(field),
+        ));
     }
-    VariableTable::new(v).expect("unique muscle variable names")
+    v
 }
 
-fn info_and_vrs() -> &'static (ModelInfo, Vrs) {
-    static CELL: OnceLock<(ModelInfo, Vrs)> = OnceLock::new();
+/// The model description and the accessors, value reference = index.
+fn info_and_access() -> &'static (ModelInfo, Vec<Access>) {
+    static CELL: OnceLock<(ModelInfo, Vec<Access>)> = OnceLock::new();
     CELL.get_or_init(|| {
-        let t = table();
-        let vrs = Vrs {
-            excitation: t.expect_vr("input.excitation"),
-            mt_length: t.expect_vr("input.mt_length"),
-            mt_velocity: t.expect_vr("input.mt_velocity"),
-            params: REAL_PARAMS.iter().map(|(n, ..)| t.expect_vr(n)).collect(),
-            compliant: t.expect_vr("muscle.compliant_tendon"),
-            initial_activation: t.expect_vr("muscle.initial_activation"),
-            offset: t.expect_vr("muscle.mt_length_offset"),
-            outputs: OUTPUTS.map(|(n, ..)| t.expect_vr(n)),
-        };
+        let (vars, access): (Vec<Variable>, Vec<Access>) =
+            entries().into_iter().map(|e| (e.variable, e.access)).unzip();
+        let t = VariableTable::new(vars).expect("unique muscle variable names");
         let de = DefaultExperiment { start_time: 0.0, stop_time: 0.2, tolerance: 1e-6, step_size: 1e-3 };
         let info = ModelInfo::new(
             MODEL_NAME,
@@ -220,12 +266,17 @@ fn info_and_vrs() -> &'static (ModelInfo, Vrs) {
             de,
             &[],
         );
-        (info, vrs)
+        (info, access)
     })
 }
 
-fn vrs() -> &'static Vrs {
-    &info_and_vrs().1
+/// Every variable's value reference with its accessor.
+fn accessors() -> impl Iterator<Item = (u32, Access)> {
+    info_and_access()
+        .1
+        .iter()
+        .enumerate()
+        .map(|(vr, a)| (vr as u32, *a))
 }
 
 /// The muscle FMU's model.
@@ -283,23 +334,37 @@ pub struct HillMuscleState {
 
 impl HillMuscleFmu {
     fn params_from(values: &Values) -> Result<MuscleParams, MuscleFmuError> {
-        let v = vrs();
         let mut p = MuscleParams::quadriceps_lenhart2015();
-        for ((_, _, _, field), vr) in REAL_PARAMS.iter().zip(&v.params) {
-            *field(&mut p) = values.real(*vr);
+        for (vr, a) in accessors() {
+            match a {
+                Access::Param(field) => *field(&mut p) = values.real(vr),
+                Access::CompliantTendon => p.compliant_tendon = values.boolean(vr),
+                _ => {}
+            }
         }
-        p.compliant_tendon = values.boolean(v.compliant);
         p.validate().map_err(MuscleFmuError::from_params)?;
         Ok(p)
     }
 
+    /// Excitation, musculotendon length (offset + input) and velocity.
     fn inputs(values: &Values) -> (f64, f64, f64) {
-        let v = vrs();
-        (
-            values.real(v.excitation),
-            values.real(v.offset) + values.real(v.mt_length),
-            values.real(v.mt_velocity),
-        )
+        let (mut u, mut offset, mut lmt, mut vmt) = (0.0, 0.0, 0.0, 0.0);
+        for (vr, a) in accessors() {
+            match a {
+                Access::Excitation => u = values.real(vr),
+                Access::MtLengthOffset => offset = values.real(vr),
+                Access::MtLength => lmt = values.real(vr),
+                Access::MtVelocity => vmt = values.real(vr),
+                _ => {}
+            }
+        }
+        (u, offset + lmt, vmt)
+    }
+
+    fn initial_activation(values: &Values) -> f64 {
+        accessors()
+            .find(|(_, a)| matches!(a, Access::InitialActivation))
+            .map_or(MIN_ACTIVATION, |(vr, _)| values.real(vr))
     }
 }
 
@@ -308,7 +373,7 @@ impl Fmi2Model for HillMuscleFmu {
     type Error = MuscleFmuError;
 
     fn info() -> &'static ModelInfo {
-        &info_and_vrs().0
+        &info_and_access().0
     }
 
     fn usage_html() -> &'static str {
@@ -328,7 +393,8 @@ impl Fmi2Model for HillMuscleFmu {
     }
 
     fn check_value(&self, vr: u32, value: f64) -> Result<(), MuscleFmuError> {
-        if vrs().params.contains(&vr) && value <= 0.0 {
+        let param = info_and_access().1.get(vr as usize);
+        if matches!(param, Some(Access::Param(_))) && value <= 0.0 {
             return Err(MuscleFmuError::NotPositive);
         }
         Ok(())
@@ -342,7 +408,7 @@ impl Fmi2Model for HillMuscleFmu {
     ) -> Result<(), MuscleFmuError> {
         let muscle = HillMuscle::new(Self::params_from(values)?)?;
         let (_, lmt, vmt) = Self::inputs(values);
-        self.state = muscle.equilibrium_state(values.real(vrs().initial_activation), lmt);
+        self.state = muscle.equilibrium_state(Self::initial_activation(values), lmt);
         log.info(
             "logEvents",
             format!(
@@ -386,19 +452,10 @@ impl Fmi2Model for HillMuscleFmu {
     fn write_outputs(&self, values: &mut Values) {
         let Some(m) = &self.muscle else { return };
         let o = m.outputs(&self.state, self.lmt, self.vmt);
-        let out = [
-            o.force,
-            o.activation,
-            o.fiber_length,
-            o.fiber_velocity,
-            o.normalized_fiber_length,
-            o.pennation_angle,
-            o.tendon_strain,
-            o.passive_force,
-            self.lmt,
-        ];
-        for (vr, x) in vrs().outputs.iter().zip(out) {
-            values.set_real(*vr, x);
+        for (vr, a) in accessors() {
+            if let Access::Output(field) = a {
+                values.set_real(vr, field(&o, self.lmt));
+            }
         }
     }
 

@@ -258,8 +258,8 @@ impl HillMuscle {
         &self.p
     }
 
-    fn cos_pennation(&self, lm: f64) -> f64 {
-        (1.0 - (self.height / lm).powi(2)).max(0.0).sqrt()
+    fn cos_pennation(&self, fiber_len: f64) -> f64 {
+        (1.0 - (self.height / fiber_len).powi(2)).max(0.0).sqrt()
     }
 
     /// Fibre length of a rigid tendon, m.
@@ -283,11 +283,11 @@ impl HillMuscle {
         let x_min = self.min_fiber_length * self.cos_pennation(self.min_fiber_length);
         // x = fibre length along the tendon; residual = fibre force − tendon force.
         let residual = |x: f64| {
-            let lm = (x * x + self.height * self.height).sqrt();
-            let l = lm / self.p.optimal_fiber_length;
+            let fiber_len = (x * x + self.height * self.height).sqrt();
+            let l = fiber_len / self.p.optimal_fiber_length;
             let fiber = (a * active_force_length(l)
                 + passive_force_length(l, self.p.passive_strain_at_max_isometric))
-                * self.cos_pennation(lm);
+                * self.cos_pennation(fiber_len);
             fiber - tendon_force((lmt - x - lts) / lts, self.p.tendon_strain_at_max_isometric)
         };
         let mut hi = lmt - lts;
@@ -357,47 +357,47 @@ impl HillMuscle {
         let p = &self.p;
         let a = state.activation.clamp(MIN_ACTIVATION, 1.0);
         let vscale = p.max_contraction_velocity * p.optimal_fiber_length;
-        let (lm, vm_norm, force, strain) = if p.compliant_tendon {
-            let lm = state.fiber_length.max(self.min_fiber_length);
-            let cos = self.cos_pennation(lm);
-            let strain = (lmt - lm * cos - p.tendon_slack_length) / p.tendon_slack_length;
+        let (fiber_len, vm_norm, force, strain) = if p.compliant_tendon {
+            let fiber_len = state.fiber_length.max(self.min_fiber_length);
+            let cos = self.cos_pennation(fiber_len);
+            let strain = (lmt - fiber_len * cos - p.tendon_slack_length) / p.tendon_slack_length;
             let ft = tendon_force(strain, p.tendon_strain_at_max_isometric);
-            let l = lm / p.optimal_fiber_length;
+            let l = fiber_len / p.optimal_fiber_length;
             let fpe = passive_force_length(l, p.passive_strain_at_max_isometric);
             let mut v = self.solve_velocity(a, active_force_length(l), fpe, ft / cos.max(0.1));
-            if lm <= self.min_fiber_length && v < 0.0 {
+            if fiber_len <= self.min_fiber_length && v < 0.0 {
                 v = 0.0;
             }
-            (lm, v, ft * p.max_isometric_force, strain)
+            (fiber_len, v, ft * p.max_isometric_force, strain)
         } else {
-            let lm = self.rigid_fiber_length(lmt);
+            let fiber_len = self.rigid_fiber_length(lmt);
             let x = (lmt - p.tendon_slack_length).max(0.0);
-            let vm = if lm > self.min_fiber_length {
-                x * vmt / lm
+            let vm = if fiber_len > self.min_fiber_length {
+                x * vmt / fiber_len
             } else {
                 0.0
             };
             let v = vm / vscale;
-            let l = lm / p.optimal_fiber_length;
+            let l = fiber_len / p.optimal_fiber_length;
             let fiber = a * active_force_length(l) * force_velocity(v).0
                 + passive_force_length(l, p.passive_strain_at_max_isometric)
                 + p.fiber_damping * v;
             (
-                lm,
+                fiber_len,
                 v,
-                (fiber * self.cos_pennation(lm)).max(0.0) * p.max_isometric_force,
+                (fiber * self.cos_pennation(fiber_len)).max(0.0) * p.max_isometric_force,
                 0.0,
             )
         };
-        let l = lm / p.optimal_fiber_length;
+        let l = fiber_len / p.optimal_fiber_length;
         MuscleOutputs {
             force,
             activation: a,
-            fiber_length: lm,
+            fiber_length: fiber_len,
             fiber_velocity: vm_norm * vscale,
             normalized_fiber_length: l,
             normalized_fiber_velocity: vm_norm,
-            pennation_angle: self.cos_pennation(lm).clamp(0.0, 1.0).acos(),
+            pennation_angle: self.cos_pennation(fiber_len).clamp(0.0, 1.0).acos(),
             tendon_strain: strain,
             active_force_length: active_force_length(l),
             force_velocity: force_velocity(vm_norm).0,
