@@ -6,7 +6,9 @@
 #  2. `kneesim fmu run` (the host) runs KneeLanding.fmu over its default experiment.
 # Each must report 0 errors and 0 bytes definitely lost. Not part of the suite (a few
 # minutes under valgrind). Usage: ./scripts/valgrind.sh [OUT_DIR]; KNEESIM_PROFILE=debug uses
-# the debug build (already there after the test suite) instead of building release.
+# the debug build (already there after the test suite) instead of building release;
+# KNEESIM_DISCARDS=0 skips the driver's discarded steps (each runs IDA to its 100000-step
+# limit: minutes under memcheck).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -32,7 +34,7 @@ memcheck=(valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=def
 status=0
 echo "== valgrind: FMU driver"
 "${memcheck[@]}" --log-file="$out/driver.valgrind.txt" \
-  "$out/knee_fmu_driver" "$out/unzipped" "$guid" || status=1
+  "$out/knee_fmu_driver" "$out/unzipped" "$guid" "${KNEESIM_DISCARDS:-2}" || status=1
 echo "== valgrind: kneesim fmu run"
 "${memcheck[@]}" --log-file="$out/host.valgrind.txt" \
   "$kneesim" fmu run "$out/KneeLanding.fmu" --output "$out/host.csv" > /dev/null || status=1

@@ -4,7 +4,10 @@
  * and a second instance, then everything freed. Exits non-zero on any unexpected status.
  *
  *   cc -I crates/fmi2/tests/fmus/include tests/valgrind/knee_fmu_driver.c -ldl -o driver
- *   ./driver UNZIPPED_FMU_DIR GUID
+ *   ./driver UNZIPPED_FMU_DIR GUID [DISCARDS]
+ *
+ * DISCARDS (default 2) is how many of the two rounds take the discarded step: IDA gives up
+ * only after its 100000-step limit (about 11 s natively, several minutes under memcheck).
  */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -36,10 +39,11 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     } while (0)
 
 int main(int argc, char **argv) {
-    if (argc != 3) {
-        fprintf(stderr, "usage: %s UNZIPPED_FMU_DIR GUID\n", argv[0]);
+    if (argc != 3 && argc != 4) {
+        fprintf(stderr, "usage: %s UNZIPPED_FMU_DIR GUID [DISCARDS]\n", argv[0]);
         return 2;
     }
+    int discards = argc == 4 ? atoi(argv[3]) : 2;
     char so[4096], uri[4200];
     snprintf(so, sizeof so, "%s/binaries/linux64/KneeLanding.so", argv[1]);
     snprintf(uri, sizeof uri, "file://%s/resources", argv[1]);
@@ -81,13 +85,15 @@ int main(int argc, char **argv) {
         }
         /* back to 30 ms, then a step the solver cannot take (1e12 N): discarded */
         CHECK(SetFMUstate(c, restored), fmi2OK);
-        fmi2ValueReference impact = 0;
-        double huge = 1e12;
-        CHECK(SetReal(c, &impact, 1, &huge), fmi2OK);
-        CHECK(DoStep(c, 0.03, h, fmi2True), fmi2Discard);
-        fmi2Boolean terminated = fmi2True;
-        CHECK(GetBooleanStatus(c, fmi2Terminated, &terminated), fmi2OK);
-        if (terminated) { fprintf(stderr, "a discard reported termination\n"); return 1; }
+        if (round < discards) {
+            fmi2ValueReference impact = 0;
+            double huge = 1e12;
+            CHECK(SetReal(c, &impact, 1, &huge), fmi2OK);
+            CHECK(DoStep(c, 0.03, h, fmi2True), fmi2Discard);
+            fmi2Boolean terminated = fmi2True;
+            CHECK(GetBooleanStatus(c, fmi2Terminated, &terminated), fmi2OK);
+            if (terminated) { fprintf(stderr, "a discard reported termination\n"); return 1; }
+        }
         CHECK(SetFMUstate(c, saved), fmi2OK);
         CHECK(FreeFMUstate(c, &saved), fmi2OK);
         CHECK(FreeFMUstate(c, &restored), fmi2OK);
@@ -100,6 +106,6 @@ int main(int argc, char **argv) {
         FreeInstance(c);
     }
     dlclose(lib);
-    printf("KneeLanding driver: 2 instances, 220 steps, state round trip, discard: ok\n");
+    printf("KneeLanding driver: 2 instances, 220 steps, state round trip, %d discards: ok\n", discards);
     return 0;
 }
