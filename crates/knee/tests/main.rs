@@ -1,6 +1,7 @@
 //! The integration tests of kneesim as one test binary: `cargo test -p kneesim --test
 //! integration`; one file: `... --test integration FILE::`. A new test file is a new `mod`
 //! line here (Cargo.toml has autotests = false).
+mod equilibrium_branch;
 mod equilibrium_cache;
 mod from_osim;
 mod knee_before_landing;

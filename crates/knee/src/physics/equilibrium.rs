@@ -156,7 +156,7 @@ pub fn solve(
         max_tries: 30,
         step_limits: &limits,
         fd_steps: &fd_steps,
-        differences: levenberg_marquardt::Differences::Forward,
+        differences: levenberg_marquardt::Differences::Central,
         stall: None,
     };
     let debug = std::env::var_os("KNEESIM_DEBUG_EQ").is_some();
@@ -173,44 +173,62 @@ pub fn solve(
             );
         }
     };
-    let f = |x: &[f64], out: &mut Vec<f64>| equations(sys, y0, x, solve_t, loads, out);
-    let x = match levenberg_marquardt::solve(f, x, &settings, trace) {
-        Ok(sol) => {
-            let e = sol.residual;
-            let y = apply(y0, &sol.x);
-            let fe = if solve_t {
-                e[FLEXION_CONDITION] / FLEXION_WEIGHT
-            } else {
-                flexion(sys, &y) - sys.knee.initial_flexion
-            };
-            let rn = max_norm(&e[..N_VEL]).0;
-            return Ok(Equilibrium {
-                y,
-                quadriceps_pretension: sys.quadriceps_pretension,
-                residual_norm: rn,
-                flexion_error: fe,
-                iterations: sol.iterations,
-            });
-        }
-        Err(LmFailure::NonFinite {
-            iteration,
-            equation,
-        }) => {
-            return Err(EquilibriumError::NonFinite {
+    // Central differences first. Where they stall (at 23.5 and 24.5 deg of initial flexion,
+    // a residual of ~0.08 N m in the patella's moment about its long axis), the cold guess is
+    // solved again with forward differences, whose other Jacobian takes another path. Not the
+    // other way round: from the cold guess forward differences land on another equilibrium
+    // branch for ACLa stiffness 89-91 N/mm (2.5x the landing's quadriceps force), and the
+    // muscle-driven knee of examples/cosim does not rest with them.
+    let x0 = x;
+    let mut last = x0.clone();
+    for differences in [
+        levenberg_marquardt::Differences::Central,
+        levenberg_marquardt::Differences::Forward,
+    ] {
+        let settings = LmSettings {
+            differences,
+            ..settings
+        };
+        let f = |x: &[f64], out: &mut Vec<f64>| equations(sys, y0, x, solve_t, loads, out);
+        match levenberg_marquardt::solve(f, x0.clone(), &settings, &trace) {
+            Ok(sol) => {
+                let e = sol.residual;
+                let y = apply(y0, &sol.x);
+                let fe = if solve_t {
+                    e[FLEXION_CONDITION] / FLEXION_WEIGHT
+                } else {
+                    flexion(sys, &y) - sys.knee.initial_flexion
+                };
+                let rn = max_norm(&e[..N_VEL]).0;
+                return Ok(Equilibrium {
+                    y,
+                    quadriceps_pretension: sys.quadriceps_pretension,
+                    residual_norm: rn,
+                    flexion_error: fe,
+                    iterations: sol.iterations,
+                });
+            }
+            Err(LmFailure::NonFinite {
                 iteration,
-                equation: EQUATION_NAMES[equation].into(),
-            });
+                equation,
+            }) => {
+                return Err(EquilibriumError::NonFinite {
+                    iteration,
+                    equation: EQUATION_NAMES[equation].into(),
+                });
+            }
+            Err(LmFailure::Singular { iteration }) => {
+                return Err(EquilibriumError::Singular { iteration });
+            }
+            Err(LmFailure::NoConvergence { x, .. }) => last = x,
         }
-        Err(LmFailure::Singular { iteration }) => {
-            return Err(EquilibriumError::Singular { iteration });
-        }
-        Err(LmFailure::NoConvergence { x, .. }) => x,
-    };
+    }
+    let x = last;
     let mut e = Vec::new();
     equations(sys, y0, &x, solve_t, loads, &mut e);
     let (residual, worst) = max_norm(&e);
     Err(EquilibriumError::NoConvergence {
-        iterations: max_iter,
+        iterations: 2 * max_iter,
         residual,
         worst: EQUATION_NAMES[worst].into(),
     })

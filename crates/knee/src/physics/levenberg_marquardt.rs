@@ -22,9 +22,9 @@ pub struct Stall {
 pub enum Differences {
     /// (f(x + h) − f(x − h)) / 2h: 2n evaluations of `f` an iteration, error O(h²).
     Central,
-    /// (f(x + h) − f(x)) / h: n evaluations an iteration, error O(h). Measured on the knee's
-    /// static equilibrium (14 unknowns): 73 iterations instead of 82, about half the cost, the
-    /// same solution within the tolerance.
+    /// (f(x + h) − f(x)) / h: n evaluations an iteration, error O(h). Its other Jacobian
+    /// takes another path: the static equilibrium falls back on it where central
+    /// differences stall.
     Forward,
 }
 

@@ -1,0 +1,48 @@
+//! The knee at rest depends continuously on its tissue: across a range of ACL stiffness the
+//! static equilibrium finds the same branch (the quadriceps pretension that holds 25° and the
+//! tibia's rest pose move by small amounts between close stiffness values). A solver that
+//! jumps to another branch gives a landing with twice the quadriceps force from a 1 % change
+//! of one ligament: that is what a forward-difference Jacobian from the cold guess did at
+//! 89-98 N/mm (crates/knee/src/physics/equilibrium.rs solves with central differences first).
+use kneesim::model::LoadedModel;
+use kneesim::physics::state::Block;
+use kneesim::sim::prepare;
+
+#[test]
+fn equilibrium_stays_on_one_branch_across_acl_stiffness() {
+    let key = "ligaments.ACLa.stiffness_n_per_mm";
+    let ks = [
+        86.0, 88.0, 89.3, 90.0, 90.7, 92.0, 95.0, 98.2, 100.0, 104.0, 108.0,
+    ];
+    let rest: Vec<(f64, f64, f64)> = ks
+        .iter()
+        .map(|&k| {
+            let mut lm = LoadedModel::default_shin2007();
+            lm.set_param(key, k).unwrap();
+            let p = prepare(&lm).unwrap_or_else(|e| panic!("{key} = {k}: {e}"));
+            (
+                p.equilibrium.quadriceps_pretension,
+                p.y0[Block::Slide.at()],
+                p.y0[Block::TibiaQuat.at() + 3],
+            )
+        })
+        .collect();
+    for (w, kw) in rest.windows(2).zip(ks.windows(2)) {
+        let dk = kw[1] - kw[0];
+        let (dt, ds, dq) = (w[1].0 - w[0].0, w[1].1 - w[0].1, w[1].2 - w[0].2);
+        // Measured on the smooth branch: 0.01-0.05 N, 1-2 µm and 1-2e-5 per N/mm.
+        let what = format!("{key} {} -> {}", kw[0], kw[1]);
+        assert!(
+            dt.abs() < 1.0 * dk,
+            "{what}: the pretension jumps by {dt:.3} N"
+        );
+        assert!(
+            ds.abs() < 1e-5 * dk,
+            "{what}: the slide jumps by {ds:.3e} m"
+        );
+        assert!(
+            dq.abs() < 1e-4 * dk,
+            "{what}: the tibia turns by {dq:.3e} (quaternion z)"
+        );
+    }
+}
