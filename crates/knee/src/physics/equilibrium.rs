@@ -1,6 +1,6 @@
-//! Static equilibrium before impact: damped Newton (Levenberg-Marquardt, forward-difference
-//! Jacobian, faer LU) on the 13 generalized forces
-//! at rest, plus, when the model asks for it, the quadriceps pretension as a 14th unknown
+//! Static equilibrium before impact: damped Newton (Levenberg-Marquardt with a central-difference
+//! Jacobian, forward differences as the fallback where it stalls; faer LU) on the 13 generalized
+//! forces at rest, plus, when the model asks for it, the quadriceps pretension as a 14th unknown
 //! held by the condition "knee flexion = initial flexion".
 use nalgebra::{Matrix3, Vector3};
 

@@ -1,8 +1,8 @@
 //! Damped least squares (Levenberg-Marquardt) for square systems `f(x) = 0`: a finite-difference
-//! Jacobian (central, or forward: see [`Differences`]), step (JᵀJ + μ diag(JᵀJ)) dx = −Jᵀe solved by faer's LU, each step scaled down so
-//! that no unknown moves by more than its limit, μ divided by 4 after an accepted step and
-//! multiplied by 4 after a rejected one (initial μ = 1e-3). Plain Newton as μ → 0, robust
-//! where slack tissues leave directions nearly free.
+//! Jacobian (central, or forward: see [`Differences`]), step (JᵀJ + μ diag(JᵀJ)) dx = −Jᵀe solved
+//! by faer's LU, each step scaled down so that no unknown moves by more than its limit, μ divided
+//! by 4 after an accepted step and multiplied by 4 after a rejected one (initial μ = 1e-3). Plain
+//! Newton as μ → 0, robust where slack tissues leave directions nearly free.
 //!
 //! Used by the static equilibrium ([`crate::physics::equilibrium`]) and the virtual knee tests
 //! (`crate::vkt::solve`), which map [`LmFailure`] to their own errors.
